@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_executable(fit_bench fit_bench.cpp)
+target_link_libraries(fit_bench PRIVATE posetween::posetween posetween_warnings
+                      benchmark::benchmark Eigen3::Eigen)
+# Benchmarks are measured by hand (see docs/benchmarks.md), never timed in tests.
+target_compile_options(fit_bench PRIVATE -O3 -march=x86-64-v2)

@@ -1,0 +1,8 @@
+foreach(name quat_basics slerp_path rigid_compose interpolate_poses fit_two_poses)
+  add_executable(example_${name} ${name}.cpp)
+  target_link_libraries(example_${name} PRIVATE posetween::posetween posetween_warnings)
+  if(POSETWEEN_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND example_${name})
+    set_tests_properties(example.${name} PROPERTIES LABELS example)
+  endif()
+endforeach()

@@ -1,0 +1,431 @@
+#pragma once
+/// \file fit.hpp
+/// fit_rigid: the rigid (or similarity) transform that best maps one point
+/// set onto another in the least-squares sense, with the diagnostics that
+/// say how well it is determined.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <posetween/detail/horn.hpp>
+#include <posetween/detail/sym_eigen.hpp>
+#include <posetween/rigid.hpp>
+
+namespace posetween {
+
+/// Why a fit is, or is not, a unique answer.
+enum class fit_status {
+  ok,              ///< unique best transform
+  too_few_points,  ///< no points (or all weights zero)
+  size_mismatch,   ///< source, target (and weights) differ in count
+  non_finite,      ///< NaN or infinity in a coordinate or weight, or a negative weight
+  degenerate       ///< the rotation is not unique (one point, coincident or collinear points)
+};
+
+/// The status as an identifier: "ok", "too_few_points", "size_mismatch",
+/// "non_finite" or "degenerate".
+inline const char* to_string(fit_status s) {
+  switch (s) {
+    case fit_status::ok: return "ok";
+    case fit_status::too_few_points: return "too_few_points";
+    case fit_status::size_mismatch: return "size_mismatch";
+    case fit_status::non_finite: return "non_finite";
+    case fit_status::degenerate: return "degenerate";
+  }
+  return "unknown";
+}
+
+/// A read-only view of `count` 3-D points laid out with `stride` scalars
+/// from one point's x to the next (3 for packed x y z; more for interleaved
+/// vertex buffers). Lets callers fit their own arrays without copying.
+template <class T> struct point_view {
+  const T* data = nullptr;
+  std::size_t count = 0;
+  std::size_t stride = 3;
+  vec3<T> operator[](std::size_t i) const {
+    const T* p = data + i * stride;
+    return vec3<T>(p[0], p[1], p[2]);
+  }
+};
+
+/// A view of packed vec3 points (GLM vectors are three packed scalars).
+template <class T> point_view<T> view(const vec3<T>* points, std::size_t count) {
+  return {count ? &points[0].x : nullptr, count, 3};
+}
+template <class T> point_view<T> view(const std::vector<vec3<T>>& points) {
+  return view(points.data(), points.size());
+}
+
+/// Options of fit_rigid.
+template <class T> struct fit_options {
+  /// Per-point weights (non-negative), or null for all ones; weight_count
+  /// must then equal the number of points.
+  const T* weights = nullptr;
+  std::size_t weight_count = 0;
+  /// Also fit a uniform scale s (Umeyama 1991): x -> s R x + t.
+  bool with_scale = false;
+  /// Make a second pass over the points for the exact rms and max_error.
+  /// Off, rms comes from the eigenvalue (inaccurate when rms is far below
+  /// the objects' size) and max_error is NaN.
+  bool residuals = true;
+};
+
+/// The result of fit_rigid. Maps a source point p to
+/// scale * transform.rotation * p + transform.translation.
+template <class T> struct fit_result {
+  fit_status status = fit_status::too_few_points;
+  rigid<T> transform = rigid<T>::identity();
+  /// The fitted scale; 1 unless fit_options::with_scale.
+  T scale = T(1);
+  /// Root of the (weighted) mean squared distance between mapped source and
+  /// target points, recomputed from the points.
+  T rms = std::numeric_limits<T>::quiet_NaN();
+  /// The largest distance between a mapped source point and its target.
+  T max_error = std::numeric_limits<T>::quiet_NaN();
+  /// The dimension (0 to 3) that the centred source points span, at the
+  /// precision of T: 0 coincident, 1 collinear, 2 coplanar.
+  int rank = 0;
+  /// How well the rotation is determined: the gap between the two largest
+  /// eigenvalues of Horn's matrix relative to the largest, in [0, 2]. 0 for
+  /// a rotation that is not unique; small means barely determined (the
+  /// rotation error grows as noise / uniqueness).
+  T uniqueness = T(0);
+
+  /// True if the fit is unique (status ok).
+  explicit operator bool() const { return status == fit_status::ok; }
+  /// The image of source point p under the fitted transform (with scale).
+  vec3<T> apply(const vec3<T>& p) const {
+    return transform.rotation.rotate(p) * scale + transform.translation;
+  }
+};
+
+namespace detail {
+
+/// Relative spread (RMS extent along a principal axis over the RMS radius)
+/// below which a direction counts as empty. The covariance is accumulated in
+/// W, so its eigenvalues carry an error of a few eps_W; their square roots,
+/// the extents, then carry sqrt(eps_W): below 16 sqrt(eps_W) an extent is
+/// indistinguishable from rounding.
+template <class W> W rank_tolerance() { return W(16) * std::sqrt(eps<W>()); }
+
+/// Absolute extent below which points stored in T at magnitude `m` are
+/// indistinguishable from rounding of the input itself.
+template <class T, class W> W input_resolution(W m) { return W(64) * W(eps<T>()) * m; }
+
+/// First and second moments of two point sets about origins oa and ob.
+template <class W> struct moments {
+  W sw = 0;
+  W sa[3] = {0, 0, 0}, sb[3] = {0, 0, 0};
+  W aa[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
+  W ab[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // a_i b_j, row-major
+  W bb = 0;
+  bool bad_weight = false;
+};
+
+/// Points are taken in blocks of `lanes`: a block is first gathered (and
+/// widened, and shifted) into small arrays, then every sum is updated lane by
+/// lane, one sum per lane. Floating-point sums in a single chain cannot be
+/// reordered, so cannot be vectorised; independent lanes can.
+constexpr std::size_t lanes = 4;
+
+/// A block of up to `lanes` points, widened to W and shifted by (oa, ob).
+template <class W> struct point_block {
+  W ax[lanes], ay[lanes], az[lanes], bx[lanes], by[lanes], bz[lanes], w[lanes];
+};
+
+template <class W, bool weighted, class T>
+void gather(point_block<W>& p, const point_view<T>& from, const point_view<T>& to, const T* weights,
+            std::size_t i, std::size_t count, const vec3<W>& oa, const vec3<W>& ob, bool& bad) {
+  if (count < lanes) {  // the last block: padded with weight 0
+    for (std::size_t l = count; l < lanes; ++l)
+      p.ax[l] = p.ay[l] = p.az[l] = p.bx[l] = p.by[l] = p.bz[l] = p.w[l] = W(0);
+  }
+  for (std::size_t l = 0; l < count; ++l) {
+    const T* pa = from.data + (i + l) * from.stride;
+    const T* pb = to.data + (i + l) * to.stride;
+    p.ax[l] = W(pa[0]) - oa.x; p.ay[l] = W(pa[1]) - oa.y; p.az[l] = W(pa[2]) - oa.z;
+    p.bx[l] = W(pb[0]) - ob.x; p.by[l] = W(pb[1]) - ob.y; p.bz[l] = W(pb[2]) - ob.z;
+    if (weighted) {
+      const T wi = weights[i + l];
+      bad |= !(wi >= T(0)) || !std::isfinite(wi);
+      p.w[l] = W(wi);
+    } else {
+      p.w[l] = W(1);
+    }
+  }
+}
+
+/// Runs body(block, use_weights) over all points in blocks of `lanes`;
+/// full blocks without weights skip the multiplications by 1.
+template <class W, bool weighted, class T, class Body>
+void for_blocks(const point_view<T>& from, const point_view<T>& to, const T* weights,
+                const vec3<W>& oa, const vec3<W>& ob, bool& bad, Body&& body) {
+  point_block<W> p;
+  const std::size_t n = from.count;
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    gather<W, weighted>(p, from, to, weights, i, lanes, oa, ob, bad);
+    body(p, std::integral_constant<bool, weighted>());
+  }
+  if (i < n) {
+    gather<W, weighted>(p, from, to, weights, i, n - i, oa, ob, bad);
+    body(p, std::true_type());
+  }
+}
+
+/// One pass over the points: the moments about (oa, ob), in W.
+template <class W, bool weighted, class T>
+moments<W> accumulate(const point_view<T>& from, const point_view<T>& to, const T* weights,
+                      const vec3<W>& oa, const vec3<W>& ob) {
+  constexpr std::size_t L = lanes;
+  W sw[L] = {}, sa[3][L] = {}, sb[3][L] = {}, aa[6][L] = {}, ab[9][L] = {}, bb[L] = {};
+  bool bad = false;
+  for_blocks<W, weighted>(from, to, weights, oa, ob, bad, [&](const point_block<W>& p, auto use_w) {
+    constexpr bool uw = decltype(use_w)::value;
+    for (std::size_t l = 0; l < L; ++l) {
+      const W w = p.w[l];
+      const W wax = uw ? w * p.ax[l] : p.ax[l];
+      const W way = uw ? w * p.ay[l] : p.ay[l];
+      const W waz = uw ? w * p.az[l] : p.az[l];
+      sw[l] += w;
+      sa[0][l] += wax; sa[1][l] += way; sa[2][l] += waz;
+      sb[0][l] += uw ? w * p.bx[l] : p.bx[l];
+      sb[1][l] += uw ? w * p.by[l] : p.by[l];
+      sb[2][l] += uw ? w * p.bz[l] : p.bz[l];
+      aa[0][l] += wax * p.ax[l]; aa[1][l] += wax * p.ay[l]; aa[2][l] += wax * p.az[l];
+      aa[3][l] += way * p.ay[l]; aa[4][l] += way * p.az[l]; aa[5][l] += waz * p.az[l];
+      ab[0][l] += wax * p.bx[l]; ab[1][l] += wax * p.by[l]; ab[2][l] += wax * p.bz[l];
+      ab[3][l] += way * p.bx[l]; ab[4][l] += way * p.by[l]; ab[5][l] += way * p.bz[l];
+      ab[6][l] += waz * p.bx[l]; ab[7][l] += waz * p.by[l]; ab[8][l] += waz * p.bz[l];
+      const W b2 = p.bx[l] * p.bx[l] + p.by[l] * p.by[l] + p.bz[l] * p.bz[l];
+      bb[l] += uw ? w * b2 : b2;
+    }
+  });
+  moments<W> m;
+  m.bad_weight = bad;
+  for (std::size_t l = 0; l < L; ++l) {
+    m.sw += sw[l];
+    m.bb += bb[l];
+    for (int k = 0; k < 3; ++k) { m.sa[k] += sa[k][l]; m.sb[k] += sb[k][l]; }
+    for (int k = 0; k < 6; ++k) m.aa[k] += aa[k][l];
+    for (int k = 0; k < 9; ++k) m.ab[k] += ab[k][l];
+  }
+  return m;
+}
+
+/// Second pass: sum of w |s R (a - ca) - (b - cb)|^2 and the largest
+/// squared distance (over points of non-zero weight).
+template <class W, bool weighted, class T>
+void residuals(const point_view<T>& from, const point_view<T>& to, const T* weights,
+               const mat3<W>& sr, const vec3<W>& ca, const vec3<W>& cb, W& sum, W& max2) {
+  constexpr std::size_t L = lanes;
+  W se[L] = {}, mx[L] = {};
+  const W r00 = sr[0][0], r01 = sr[1][0], r02 = sr[2][0];  // r_ij: row i, column j
+  const W r10 = sr[0][1], r11 = sr[1][1], r12 = sr[2][1];
+  const W r20 = sr[0][2], r21 = sr[1][2], r22 = sr[2][2];
+  bool unused = false;
+  for_blocks<W, weighted>(from, to, weights, ca, cb, unused, [&](const point_block<W>& p, auto use_w) {
+    constexpr bool uw = decltype(use_w)::value;
+    for (std::size_t l = 0; l < L; ++l) {
+      const W ex = r00 * p.ax[l] + r01 * p.ay[l] + r02 * p.az[l] - p.bx[l];
+      const W ey = r10 * p.ax[l] + r11 * p.ay[l] + r12 * p.az[l] - p.by[l];
+      const W ez = r20 * p.ax[l] + r21 * p.ay[l] + r22 * p.az[l] - p.bz[l];
+      const W e2 = ex * ex + ey * ey + ez * ez;
+      se[l] += uw ? p.w[l] * e2 : e2;
+      const W m2 = uw ? (p.w[l] > W(0) ? e2 : W(0)) : e2;
+      mx[l] = mx[l] < m2 ? m2 : mx[l];
+    }
+  });
+  sum = 0;
+  max2 = 0;
+  for (std::size_t l = 0; l < L; ++l) {
+    sum += se[l];
+    max2 = std::max(max2, mx[l]);
+  }
+}
+
+}  // namespace detail
+
+/// The transform X (rigid, or similarity with fit_options::with_scale) that
+/// minimises sum_i w_i |X(from[i]) - to[i]|^2, with the points given in the
+/// same order.
+///
+/// Method: Horn's closed form (Horn 1987): one pass accumulates the
+/// centroids and the 3x3 cross-covariance in double (for float input too),
+/// about the first point so that coordinates far from the origin lose no
+/// digits; the covariance is normalised by both sets' RMS radii, so every
+/// tolerance is scale-free; the top eigenvector of Horn's symmetric 4x4
+/// matrix is the rotation. Always a proper rotation: mirrored input gets the
+/// best rotation, no reflection fix-up. The optional scale is Umeyama's
+/// (1991). A second pass recomputes rms and max_error from the points.
+///
+/// Degenerate input still gets the best fit: translation exact and, among
+/// the equally good rotations, the one nearest the identity: the identity
+/// for a single point or coincident points (or a target collapsed to one
+/// point), and for collinear points the smallest rotation that turns the
+/// source line onto the target line. Coplanar points and three points are
+/// not degenerate.
+///
+/// Returns: status too_few_points, size_mismatch or non_finite with the
+/// identity transform; otherwise ok or degenerate with the best fit.
+/// No allocation.
+template <class T>
+fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
+                        const fit_options<T>& options = {}) {
+  static_assert(std::is_floating_point<T>::value, "fit_rigid needs a floating-point scalar");
+  using W = detail::wide<T>;
+  fit_result<T> out;
+  const std::size_t n = from.count;
+  if (n != to.count || (options.weights && options.weight_count != n)) {
+    out.status = fit_status::size_mismatch;
+    return out;
+  }
+  if (n == 0) return out;  // too_few_points
+
+  // Pass 1: moments about the first points (the shift keeps the digits of
+  // coordinates far from the origin; Welford updates would cost a division
+  // per point).
+  const vec3<W> oa = detail::cast<W>(from[0]), ob = detail::cast<W>(to[0]);
+  const detail::moments<W> mo =
+      options.weights ? detail::accumulate<W, true>(from, to, options.weights, oa, ob)
+                      : detail::accumulate<W, false>(from, to, options.weights, oa, ob);
+  W check = mo.sw + mo.bb;
+  for (int k = 0; k < 3; ++k) check += mo.sa[k] + mo.sb[k];
+  for (int k = 0; k < 6; ++k) check += mo.aa[k];
+  for (int k = 0; k < 9; ++k) check += mo.ab[k];
+  if (mo.bad_weight || !std::isfinite(check) || !detail::finite(oa) || !detail::finite(ob)) {
+    out.status = fit_status::non_finite;
+    return out;
+  }
+  const W sw = mo.sw;
+  if (!(sw > W(0))) return out;  // too_few_points: all weights zero
+
+  // Centred moments: C = sum w (a - ma)(b - mb)^T / sw.
+  const vec3<W> ma(mo.sa[0] / sw, mo.sa[1] / sw, mo.sa[2] / sw);
+  const vec3<W> mb(mo.sb[0] / sw, mo.sb[1] / sw, mo.sb[2] / sw);
+  std::array<std::array<W, 3>, 3> caa{};
+  caa[0][0] = mo.aa[0] / sw - ma.x * ma.x;
+  caa[0][1] = caa[1][0] = mo.aa[1] / sw - ma.x * ma.y;
+  caa[0][2] = caa[2][0] = mo.aa[2] / sw - ma.x * ma.z;
+  caa[1][1] = mo.aa[3] / sw - ma.y * ma.y;
+  caa[1][2] = caa[2][1] = mo.aa[4] / sw - ma.y * ma.z;
+  caa[2][2] = mo.aa[5] / sw - ma.z * ma.z;
+  detail::cross_covariance<W> cab{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) cab[i][j] = mo.ab[3 * i + j] / sw - ma[i] * mb[j];
+  const W ra2 = std::max(W(0), caa[0][0] + caa[1][1] + caa[2][2]);
+  const W rb2 = std::max(W(0), mo.bb / sw - detail::dot(mb, mb));
+  const W ra = std::sqrt(ra2), rb = std::sqrt(rb2);
+  const vec3<W> ca = oa + ma, cb = ob + mb;  // the centroids
+
+  // Rank of the source spread, at the resolution of the input and of W.
+  // With mu1 >= mu2 >= mu3 the eigenvalues of caa, e2 = sum of its 2x2
+  // principal minors and e3 = det: mu2 lies in [e2 / 3 tr, 3 e2 / tr] and
+  // mu3 in [e3 / e2, 3 e3 / e2], which decides most inputs without an
+  // eigen decomposition; the rest (flat, thin or collinear sets) get one.
+  const W resolution = detail::input_resolution<T>(detail::norm(ca) + ra);
+  int rank = 0;
+  std::array<W, 3> line{W(1), W(0), W(0)};
+  if (ra > resolution) {
+    const W floor = std::max(detail::rank_tolerance<W>() * ra, resolution);
+    const W f2 = floor * floor;
+    const W e2 = caa[0][0] * caa[1][1] - caa[0][1] * caa[0][1] + caa[0][0] * caa[2][2] -
+                 caa[0][2] * caa[0][2] + caa[1][1] * caa[2][2] - caa[1][2] * caa[1][2];
+    const W e3 = caa[0][0] * (caa[1][1] * caa[2][2] - caa[1][2] * caa[1][2]) -
+                 caa[0][1] * (caa[0][1] * caa[2][2] - caa[1][2] * caa[0][2]) +
+                 caa[0][2] * (caa[0][1] * caa[1][2] - caa[1][1] * caa[0][2]);
+    if (e2 > W(12) * f2 * ra2 && e3 > W(4) * f2 * e2) {
+      rank = 3;
+    } else {
+      const auto e = detail::sym_eigen<W, 3>(caa);
+      line = e.vectors[0];
+      for (int k = 0; k < 3; ++k) rank += std::sqrt(std::max(W(0), e.values[k])) > floor ? 1 : 0;
+      rank = std::max(rank, 1);
+    }
+  }
+  const W target_resolution = detail::input_resolution<T>(detail::norm(cb) + rb);
+  const bool target_collapsed = !(rb > target_resolution);
+
+  // Rotation (w, x, y, z).
+  std::array<W, 4> q{W(1), W(0), W(0), W(0)};
+  W uniqueness = 0;
+  if (rank >= 2 && !target_collapsed) {
+    detail::cross_covariance<W> s = cab;
+    const W k = W(1) / (ra * rb);
+    for (auto& row : s)
+      for (auto& v : row) v *= k;
+    // Normalised, the largest eigenvalue is at most 1 (Cauchy-Schwarz).
+    const auto e = detail::horn_top(s, W(1));
+    q = e.q;
+    uniqueness = e.lambda1 > W(0) ? (e.lambda1 - e.lambda2) / e.lambda1 : W(0);
+  } else if (rank == 1 && !target_collapsed) {
+    // Collinear: turn the source line u onto the target direction
+    // d = sum w (a.u) b, by the smallest rotation.
+    const vec3<W> u(line[0], line[1], line[2]);
+    const vec3<W> d(u.x * cab[0][0] + u.y * cab[1][0] + u.z * cab[2][0],
+                    u.x * cab[0][1] + u.y * cab[1][1] + u.z * cab[2][1],
+                    u.x * cab[0][2] + u.y * cab[1][2] + u.z * cab[2][2]);
+    if (detail::norm(d) > detail::rank_tolerance<W>() * ra * rb) {
+      const quat<W> r = quat<W>::from_to(u, d);
+      q = {r.w, r.x, r.y, r.z};
+    }
+  }
+  if (q[0] < W(0))
+    for (auto& c : q) c = -c;
+  const quat<W> rw = quat<W>{q[1], q[2], q[3], q[0]}.normalized();
+  const mat3<W> r = rw.matrix();
+
+  // Scale (Umeyama 1991, eq. 42): s = trace(R^T C_ba) / ra^2.
+  W s = 1;
+  if (options.with_scale && ra > W(0)) {
+    W tr = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) tr += r[i][j] * cab[i][j];  // R_ji C_ij
+    s = tr / ra2;
+  }
+  const vec3<W> t = cb - r * ca * s;
+
+  out.status = (rank >= 2 && !target_collapsed) ? fit_status::ok : fit_status::degenerate;
+  out.rank = rank;
+  out.uniqueness = T(uniqueness);
+  out.scale = T(s);
+  out.transform = {quat<T>{T(rw.x), T(rw.y), T(rw.z), T(rw.w)}, detail::cast<T>(t)};
+
+  if (options.residuals) {
+    // Pass 2: residuals about the centroids, s R (a - ca) - (b - cb).
+    const mat3<W> sr = r * s;
+    W se = 0, emax = 0;
+    if (options.weights)
+      detail::residuals<W, true>(from, to, options.weights, sr, ca, cb, se, emax);
+    else
+      detail::residuals<W, false>(from, to, options.weights, sr, ca, cb, se, emax);
+    out.rms = T(std::sqrt(se / sw));
+    out.max_error = T(std::sqrt(emax));
+  } else {
+    // |sR a - b|^2 summed = s^2 ra^2 + rb^2 - 2 s trace(R^T C_ba), per weight.
+    W tr = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) tr += r[i][j] * cab[i][j];
+    out.rms = T(std::sqrt(std::max(W(0), s * s * ra2 + rb2 - W(2) * s * tr)));
+  }
+  return out;
+}
+
+/// fit_rigid over packed arrays of `count` points each.
+template <class T>
+fit_result<T> fit_rigid(const vec3<T>* from, const vec3<T>* to, std::size_t count,
+                        const fit_options<T>& options = {}) {
+  return fit_rigid(view(from, count), view(to, count), options);
+}
+
+/// fit_rigid over two vectors; their sizes must match (else size_mismatch).
+template <class T>
+fit_result<T> fit_rigid(const std::vector<vec3<T>>& from, const std::vector<vec3<T>>& to,
+                        const fit_options<T>& options = {}) {
+  return fit_rigid(view(from), view(to), options);
+}
+
+}  // namespace posetween

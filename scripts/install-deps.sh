@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs everything posetween needs from Debian 12 packages (and the npm
+# registry for the glTF validator used by the tests). Safe to run again.
+#   scripts/install-deps.sh            build, test and benchmark dependencies
+#   scripts/install-deps.sh --render   also Blender, ffmpeg and NumPy for rendering
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+render=0
+for arg in "$@"; do
+  case "$arg" in
+    --render) render=1 ;;
+    *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps.sh: run as root or install sudo" >&2; exit 1; }
+  sudo_cmd=(sudo)
+fi
+
+packages=(build-essential cmake pkg-config
+          libglm-dev libopenmesh-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev
+          catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy)
+# Node.js runs the glTF validator in the tests; keep a Node the machine already has.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
+if [ "$render" -eq 1 ]; then
+  packages+=(blender ffmpeg)
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+
+# The Khronos glTF-Validator, pinned in tests/gltf/package.json.
+if [ -f tests/gltf/package.json ]; then
+  (cd tests/gltf && npm ci --no-audit --no-fund --silent)
+fi
+echo "install-deps.sh: dependencies installed"

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Builds posetween with warnings as errors and runs every test; then builds
+# the tests again with AddressSanitizer and UBSan and runs them too.
+# Assumes scripts/install-deps.sh has run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+
+cmake -S . -B build/test -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOSETWEEN_WERROR=ON \
+      -DPOSETWEEN_BUILD_BENCHMARKS=ON
+cmake --build build/test -j "$jobs"
+ctest --test-dir build/test --output-on-failure -j "$jobs"
+
+san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DPOSETWEEN_WERROR=ON \
+      -DCMAKE_CXX_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san"
+cmake --build build/sanitize -j "$jobs"
+# The consumer projects build posetween afresh without the flags, and the
+# render tests run Blender: both run once above, not again here.
+ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" \
+      -LE "consumer|render"

@@ -1,0 +1,50 @@
+find_package(Catch2 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+include(Catch)
+
+add_library(posetween_test_main OBJECT test_main.cpp)
+target_link_libraries(posetween_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen posetween::posetween)
+
+foreach(name quat slerp rigid interpolate fit)
+  add_executable(${name}_test ${name}_test.cpp $<TARGET_OBJECTS:posetween_test_main>)
+  target_link_libraries(${name}_test PRIVATE posetween::posetween posetween_warnings
+                        Catch2::Catch2 Eigen3::Eigen)
+  catch_discover_tests(${name}_test TEST_PREFIX "${name}: " PROPERTIES LABELS unit)
+endforeach()
+
+# Every public header compiles on its own, with the project's warnings.
+file(GLOB _pt_headers RELATIVE "${PROJECT_SOURCE_DIR}/include"
+     "${PROJECT_SOURCE_DIR}/include/posetween/*.hpp"
+     "${PROJECT_SOURCE_DIR}/include/posetween/detail/*.hpp")
+set(_pt_header_sources "")
+foreach(header IN LISTS _pt_headers)
+  string(MAKE_C_IDENTIFIER "${header}" _id)
+  set(_src "${CMAKE_CURRENT_BINARY_DIR}/self_contained/${_id}.cpp")
+  file(WRITE "${_src}.in" "#include <${header}>\n#include <${header}>\n")
+  configure_file("${_src}.in" "${_src}" COPYONLY)
+  list(APPEND _pt_header_sources "${_src}")
+endforeach()
+add_library(posetween_headers_self_contained OBJECT ${_pt_header_sources})
+target_link_libraries(posetween_headers_self_contained PRIVATE posetween::posetween posetween_warnings)
+
+# A consumer of the installed package (find_package) and one of the source
+# tree (add_subdirectory), each configured, built and run.
+add_test(NAME consumer.find_package
+         COMMAND ${CMAKE_COMMAND}
+           -DPOSETWEEN_SOURCE=${PROJECT_SOURCE_DIR}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package
+           -DMODE=find_package
+           -DGENERATOR=${CMAKE_GENERATOR}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+add_test(NAME consumer.add_subdirectory
+         COMMAND ${CMAKE_COMMAND}
+           -DPOSETWEEN_SOURCE=${PROJECT_SOURCE_DIR}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_add_subdirectory
+           -DMODE=add_subdirectory
+           -DGENERATOR=${CMAKE_GENERATOR}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer.find_package consumer.add_subdirectory PROPERTIES LABELS consumer)
+
+if(POSETWEEN_BUILD_TOOLS)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,32 @@
+# Configures, builds and runs the consumer project against posetween.
+# -DPOSETWEEN_SOURCE=... -DWORK=... -DMODE=find_package|add_subdirectory
+cmake_minimum_required(VERSION 3.14)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(gen)
+if(GENERATOR)
+  set(gen -G "${GENERATOR}")
+endif()
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}")
+  endif()
+endfunction()
+
+get_filename_component(here "${CMAKE_CURRENT_LIST_FILE}" DIRECTORY)
+if(MODE STREQUAL "find_package")
+  run(${CMAKE_COMMAND} ${gen} -S "${POSETWEEN_SOURCE}" -B "${WORK}/posetween-build"
+      -DPOSETWEEN_BUILD_TESTS=OFF -DPOSETWEEN_BUILD_TOOLS=OFF -DPOSETWEEN_BUILD_EXAMPLES=OFF
+      -DCMAKE_INSTALL_PREFIX=${WORK}/prefix)
+  run(${CMAKE_COMMAND} --build "${WORK}/posetween-build")
+  run(${CMAKE_COMMAND} --install "${WORK}/posetween-build")
+  run(${CMAKE_COMMAND} ${gen} -S "${here}" -B "${WORK}/consumer-build"
+      -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+else()
+  run(${CMAKE_COMMAND} ${gen} -S "${here}" -B "${WORK}/consumer-build"
+      -DPOSETWEEN_SOURCE_DIR=${POSETWEEN_SOURCE})
+endif()
+run(${CMAKE_COMMAND} --build "${WORK}/consumer-build")
+run("${WORK}/consumer-build/consumer")

@@ -1,0 +1,162 @@
+#include <catch2/catch.hpp>
+
+#include "test_util.hpp"
+
+using namespace posetween;
+using namespace pt_test;
+
+TEMPLATE_TEST_CASE("slerp: endpoints are exact", "[slerp]", float, double) {
+  using T = TestType;
+  for (int i = 0; i < 300; ++i) {
+    const quat<T> a = to<T>(random_rotation()), b = to<T>(random_rotation());
+    CHECK(slerp(a, b, T(0)) == a);
+    const quat<T> end = slerp(a, b, T(1));
+    CHECK((end == b || end == -b));
+    CHECK(dot(end, a) >= T(0));  // the end continues the short path
+  }
+}
+
+TEMPLATE_TEST_CASE("slerp: unit norm and constant angular speed over random pairs", "[slerp]",
+                   float, double) {
+  using T = TestType;
+  double worst_norm = 0, worst_speed = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const quat<T> a = to<T>(random_rotation()), b = to<T>(random_rotation());
+    const double total = rot_error(a, b);
+    for (int k = 0; k <= 16; ++k) {
+      const T t = T(k) / T(16);
+      const quat<T> q = slerp(a, b, t);
+      worst_norm = std::max(worst_norm, std::abs(double(q.norm()) - 1));
+      // Angles measured in long double from the start and to the end.
+      worst_speed = std::max(worst_speed, std::abs(rot_error(a, q) - double(t) * total));
+      worst_speed = std::max(worst_speed, std::abs(rot_error(q, b) - (1 - double(t)) * total));
+    }
+  }
+  INFO("worst |q|-1 " << worst_norm << ", worst angle deviation " << worst_speed);
+  CHECK(worst_norm <= tol<T>(1e-15, 1.2e-7));
+  CHECK(worst_speed <= tol<T>(1e-14, 6e-7));
+}
+
+TEST_CASE("slerp: relative speed accuracy for small total angles (double)", "[slerp]") {
+  double worst = 0;
+  for (double total : {1e-4, 3e-4, 1e-3, 3e-3, 1e-2}) {
+    for (int i = 0; i < 200; ++i) {
+      const quatd a = random_rotation();
+      const quatd b = a * quatd::from_axis_angle(random_unit(), total);
+      const double measured_total = rot_error(a, b);
+      for (int k = 1; k < 10; ++k) {
+        const double t = k / 10.0;
+        const double got = rot_error(a, slerp(a, b, t));
+        worst = std::max(worst, std::abs(got - t * measured_total) / (t * measured_total));
+      }
+    }
+  }
+  INFO("worst relative angle error " << worst);
+  CHECK(worst <= 1e-9);
+}
+
+TEST_CASE("slerp: float small angles are exact to 1e-8 rad", "[slerp]") {
+  // From an axis-aligned start a 1e-3 rad turn is representable in float to
+  // better than 1e-10 rad; slerp must not lose it (a cosine-threshold lerp
+  // or acos of a float dot product would).
+  double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    const vec3<double> axis = random_unit();
+    const quatf a = quatf::identity();
+    const quatf b = quatf::from_axis_angle(to<float>(axis), 1e-3f);
+    const double total = rot_error(a, b);
+    for (int k = 1; k < 8; ++k) {
+      const float t = float(k) / 8.f;
+      worst = std::max(worst, std::abs(rot_error(a, slerp(a, b, t)) - double(t) * total));
+    }
+  }
+  INFO("worst float error " << worst);
+  CHECK(worst <= 1e-8);
+}
+
+TEMPLATE_TEST_CASE("slerp: identical, nearly identical and opposite inputs", "[slerp]", float,
+                   double) {
+  using T = TestType;
+  const quat<T> a = to<T>(random_rotation());
+  for (T t : {T(0.25), T(0.5), T(0.9)}) {
+    // Identical: stays put, no NaN.
+    const quat<T> same = slerp(a, a, t);
+    CHECK(rot_error(same, a) <= tol<T>(3e-16, 2e-7));
+    // -a is the same rotation: the path is constant.
+    const quat<T> neg = slerp(a, -a, t);
+    CHECK(std::isfinite(double(neg.w)));
+    CHECK(rot_error(neg, a) <= tol<T>(3e-16, 2e-7));
+    // One ulp apart.
+    quat<T> b = a;
+    b.x = std::nextafter(b.x, T(2));
+    const quat<T> near = slerp(a, b, t);
+    CHECK(std::isfinite(double(near.w)));
+    CHECK(rot_error(near, a) <= tol<T>(1e-15, 3e-7));
+  }
+}
+
+TEMPLATE_TEST_CASE("slerp: q and -q give the same path", "[slerp]", float, double) {
+  using T = TestType;
+  for (int i = 0; i < 200; ++i) {
+    const quat<T> a = to<T>(random_rotation()), b = to<T>(random_rotation());
+    const T t = T(uniform(0, 1));
+    CHECK(rot_error(slerp(a, b, t), slerp(a, -b, t)) <= tol<T>(1e-15, 5e-7));
+    CHECK(rot_error(slerp(a, b, t), slerp(-a, b, t)) <= tol<T>(1e-15, 5e-7));
+  }
+}
+
+TEST_CASE("slerp: half turn apart takes the documented, deterministic way", "[slerp]") {
+  // dot(a, b) == 0 exactly: a rotation of pi between them.
+  const quatd a = quatd::identity();
+  const quatd b = quatd::from_xyzw(0, 0, 1, 0);  // pi about z
+  const quatd h = slerp(a, b, 0.5);
+  // Toward b as given: +pi/2 about +z.
+  CHECK(rot_error(h, quatd::from_axis_angle({0, 0, 1}, M_PI / 2)) <= 4e-16);
+  const quatd h2 = slerp(a, -b, 0.5);
+  CHECK(rot_error(h2, quatd::from_axis_angle({0, 0, 1}, -M_PI / 2)) <= 4e-16);
+  CHECK(slerp(a, b, 0.5) == h);
+}
+
+TEST_CASE("slerp: agrees with Eigen's slerp", "[slerp]") {
+  for (int i = 0; i < 500; ++i) {
+    const quatd a = random_rotation(), b = random_rotation();
+    const double t = uniform(0, 1);
+    const quatd ref = from_eigen(to_eigen(a).slerp(t, to_eigen(b)));
+    CHECK(rot_error(slerp(a, b, t), ref) <= 1e-13);
+  }
+}
+
+TEMPLATE_TEST_CASE("slerp: extrapolation stays on the arc", "[slerp]", float, double) {
+  using T = TestType;
+  const quat<T> a = quat<T>::identity();
+  const quat<T> b = quat<T>::from_axis_angle({0, 1, 0}, T(0.5));
+  CHECK(std::abs(double(slerp(a, b, T(2)).angle()) - 1.0) <= tol<T>(1e-15, 3e-7));
+  CHECK(std::abs(double(slerp(a, b, T(-1)).angle()) - 0.5) <= tol<T>(1e-15, 3e-7));
+}
+
+TEMPLATE_TEST_CASE("nlerp: endpoints and path", "[slerp]", float, double) {
+  using T = TestType;
+  for (int i = 0; i < 100; ++i) {
+    const quat<T> a = to<T>(random_rotation()), b = to<T>(random_rotation());
+    CHECK(nlerp(a, b, T(0)) == a);
+    CHECK(rot_error(nlerp(a, b, T(1)), b) <= tol<T>(1e-15, 3e-7));
+    // On the same great arc as slerp: the midpoints coincide.
+    CHECK(rot_error(nlerp(a, b, T(0.5)), slerp(a, b, T(0.5))) <= tol<T>(1e-15, 5e-7));
+  }
+}
+
+TEMPLATE_TEST_CASE("angle_between: treats q and -q as the same rotation", "[slerp]", float, double) {
+  using T = TestType;
+  const quat<T> a = to<T>(random_rotation());
+  CHECK(angle_between(a, -a) == T(0));
+  CHECK(angle_between(a, a) == T(0));
+  for (double angle : {1e-12, 1e-6, 0.1, 3.0, M_PI}) {
+    const quat<T> b = a * quat<T>::from_axis_angle(to<T>(random_unit()), T(angle));
+    const double got = double(angle_between(a, b));
+    CHECK(std::abs(got - rot_error(a, b)) <= tol<T>(1e-15, 1e-7) * std::max(1.0, got));
+    // Away from a half turn the sign choice is exact; at pi both choices
+    // measure pi to rounding.
+    if (angle < 3) CHECK(angle_between(a, -b) == angle_between(a, b));
+    else CHECK(std::abs(double(angle_between(a, -b) - angle_between(a, b))) <= tol<T>(1e-15, 1e-6));
+  }
+}

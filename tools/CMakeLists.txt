@@ -1,0 +1,1 @@
+# tools come with the CLI issue
