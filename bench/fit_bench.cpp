@@ -71,13 +71,16 @@ template <class T> void bm_eigen_umeyama(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-// The floor: read every coordinate of both arrays once.
+// The floor: read every coordinate of both arrays once, into six
+// independent sums (one chain of adds would measure add latency, not memory).
 template <class T> void bm_read_floor(benchmark::State& state) {
   const auto& d = data<T>(std::size_t(state.range(0)));
   for (auto _ : state) {
-    T s = 0;
-    for (std::size_t i = 0; i < d.from.size(); ++i)
-      s += d.from[i].x + d.from[i].y + d.from[i].z + d.to[i].x + d.to[i].y + d.to[i].z;
+    T s[6] = {};
+    for (std::size_t i = 0; i < d.from.size(); ++i) {
+      s[0] += d.from[i].x; s[1] += d.from[i].y; s[2] += d.from[i].z;
+      s[3] += d.to[i].x; s[4] += d.to[i].y; s[5] += d.to[i].z;
+    }
     benchmark::DoNotOptimize(s);
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

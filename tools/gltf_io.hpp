@@ -1,0 +1,39 @@
+#pragma once
+// glTF 2.0 through tinygltf: reading a pose (every triangle primitive of the
+// default scene, node transforms applied) and writing frames, static or as
+// one animated node.
+
+#include <string>
+#include <vector>
+
+#include <posetween/quat.hpp>
+
+#include "mesh_io.hpp"
+
+namespace tween {
+
+/// Reads every triangle primitive of the default scene (node world
+/// transforms applied, nodes in depth-first order, primitives in order) as
+/// one mesh. Throws io_error naming the file.
+mesh read_gltf(const std::string& path);
+
+/// A static glTF of one frame (binary: GLB; else .gltf with the buffer
+/// embedded as a data URI).
+void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
+                       const std::vector<vec3d>& positions, const std::vector<vec3d>& normals);
+
+/// The keys of an animated node: one per frame.
+struct node_keys {
+  std::vector<double> times;                      // seconds, increasing
+  std::vector<vec3d> translations;                // node translation per key
+  std::vector<posetween::quat<double>> rotations;  // node rotation per key (unit)
+};
+
+/// An animated glTF: the mesh stored once in the node's local frame
+/// (`local_positions`, `local_normals`), one node whose translation and
+/// rotation follow `keys` with LINEAR samplers.
+void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
+                           const std::vector<vec3d>& local_positions,
+                           const std::vector<vec3d>& local_normals, const node_keys& keys);
+
+}  // namespace tween

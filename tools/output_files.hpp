@@ -1,0 +1,68 @@
+#pragma once
+// Where tween_cli's output goes: frame-number patterns, and a set of output
+// files that appear all together or not at all. Every file is written under
+// a temporary name in its target directory and renamed into place only when
+// the whole run has succeeded; a failed or interrupted run removes its
+// temporary files and the directories it created. Input files are never
+// overwritten.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh_io.hpp"
+
+namespace tween {
+
+/// A printf-style frame pattern with one integer conversion (%d, %4d,
+/// %04d); "%%" is a literal percent sign.
+struct frame_pattern {
+  std::string prefix, suffix;
+  int width = 0;
+  bool zero_pad = false;
+  std::string path(long number) const;
+};
+
+/// The pattern in `path`, or nothing if it has no conversion. Throws
+/// std::invalid_argument for a malformed pattern (two conversions, %s, ...).
+std::optional<frame_pattern> parse_pattern(const std::string& path);
+
+class output_set {
+ public:
+  /// Outputs may not be (or link to) any of `inputs`.
+  explicit output_set(std::vector<std::string> inputs);
+  ~output_set();
+  output_set(const output_set&) = delete;
+  output_set& operator=(const output_set&) = delete;
+
+  /// Registers the final paths (creating missing parent directories).
+  /// Throws std::invalid_argument if a path would overwrite an input or is
+  /// a directory, io_error if a directory cannot be created.
+  void plan(const std::vector<std::string>& finals);
+  std::size_t size() const { return entries_.size(); }
+  const std::string& final_path(std::size_t i) const { return entries_[i].final_path; }
+
+  /// Writes output i under its temporary name; thread-safe for distinct i.
+  /// Throws io_error naming the final path and the reason (disk full, ...).
+  void write(std::size_t i, const std::string& bytes);
+
+  /// Renames every written file into place. Throws io_error on failure
+  /// (after rolling back what it can).
+  void commit();
+  /// Removes every temporary file and created directory. Idempotent.
+  void rollback() noexcept;
+
+ private:
+  struct entry {
+    std::string final_path, temp_path;
+    bool written = false;
+    bool existed = false;  // a file was already at final_path before this run
+  };
+  std::vector<std::string> inputs_;
+  std::vector<entry> entries_;
+  std::vector<std::string> created_dirs_;
+  bool committed_ = false;
+};
+
+}  // namespace tween
