@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -156,28 +157,78 @@ void check_stl(const std::string& path, std::uint64_t size) {
                    " triangles (" + std::to_string(need) + " bytes), the file has " + std::to_string(size));
 }
 
-/// Counts the 'v ' and 'f ' lines of an OBJ file.
-std::pair<std::uint64_t, std::uint64_t> count_obj(const std::string& path) {
+/// The 'v' lines of an OBJ file, parsed in double (OpenMesh's OBJ reader
+/// rounds coordinates to float), and the number of 'f' lines.
+struct obj_scan {
+  std::vector<vec3d> vertices;
+  std::uint64_t faces = 0;
+};
+
+obj_scan scan_obj(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t v = 0, f = 0;
+  obj_scan out;
   std::string line;
   while (std::getline(in, line)) {
-    std::size_t i = line.find_first_not_of(" \t");
-    if (i == std::string::npos || i + 1 >= line.size()) continue;
-    const char a = line[i], b = line[i + 1];
-    if ((b == ' ' || b == '\t') && a == 'v') ++v;
-    if ((b == ' ' || b == '\t') && a == 'f') ++f;
+    const std::size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || i + 1 >= line.size() || (line[i + 1] != ' ' && line[i + 1] != '\t')) continue;
+    if (line[i] == 'f') ++out.faces;
+    if (line[i] != 'v') continue;
+    const char* p = line.c_str() + i + 1;
+    double c[3] = {0, 0, 0};
+    for (double& x : c) {
+      char* next = nullptr;
+      x = std::strtod(p, &next);
+      if (next == p) {  // not a number: OpenMesh will not read it either
+        x = std::numeric_limits<double>::quiet_NaN();
+        break;
+      }
+      p = next;
+    }
+    out.vertices.emplace_back(c[0], c[1], c[2]);
   }
-  return {v, f};
+  return out;
+}
+
+/// The vertices of an ASCII OFF file, parsed in double.
+std::vector<vec3d> scan_off(const std::string& path, std::uint64_t count) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<vec3d> out;
+  std::string line;
+  int header = 0;  // "OFF", then the counts line
+  while (out.size() < count && std::getline(in, line)) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (header < 2) {
+      // "OFF" may share its line with the counts.
+      std::istringstream w(line);
+      std::string tok;
+      int tokens = 0;
+      while (w >> tok) ++tokens;
+      if (header == 0 && tokens > 1) header = 1;
+      ++header;
+      continue;
+    }
+    std::istringstream w(line);
+    double x = 0, y = 0, z = 0;
+    w >> x >> y >> z;
+    out.emplace_back(x, y, z);
+  }
+  return out;
 }
 
 mesh read_openmesh(const std::string& path, mesh_format format, std::uint64_t size) {
   declared promised;
-  std::pair<std::uint64_t, std::uint64_t> obj_counts{0, 0};
+  obj_scan obj;
   if (format == mesh_format::ply) promised = check_ply_header(path, size);
   if (format == mesh_format::off) promised = check_off_header(path, size);
   if (format == mesh_format::stl) check_stl(path, size);
-  if (format == mesh_format::obj) obj_counts = count_obj(path);
+  if (format == mesh_format::obj) {
+    obj = scan_obj(path);
+    for (std::size_t i = 0; i < obj.vertices.size(); ++i)
+      if (!posetween::detail::finite(obj.vertices[i]))
+        fail(path, "vertex " + std::to_string(i) + " has a non-finite or unreadable coordinate");
+  }
 
   om_mesh m;
   m.request_vertex_status();
@@ -246,17 +297,39 @@ mesh read_openmesh(const std::string& path, mesh_format format, std::uint64_t si
   }
 
   const std::uint64_t nv = out.positions.size(), nf = out.face_sizes.size();
-  if (promised.vertices && (nv != *promised.vertices || (promised.faces && nf != *promised.faces)))
+  if (promised.vertices && (nv != *promised.vertices || (promised.faces && nf != *promised.faces))) {
+    // OpenMesh stops at a "nan" or "inf" in ASCII data: say so rather than "truncated".
+    std::ifstream in(path, std::ios::binary);
+    std::string word;
+    while (in >> word) {
+      const std::string w = lower(word);
+      if (w == "nan" || w == "inf" || w == "-inf" || w == "+inf" || w == "-nan" || w == "infinity")
+        fail(path, "has a non-finite coordinate ('" + word + "')");
+    }
     fail(path, "truncated or corrupt: the header declares " + std::to_string(*promised.vertices) +
                    " vertices and " + std::to_string(promised.faces.value_or(0)) + " faces, but " +
                    std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces could be read");
+  }
   if (format == mesh_format::obj) {
-    if (nv != obj_counts.first)
-      fail(path, "only " + std::to_string(nv) + " of its " + std::to_string(obj_counts.first) +
+    if (nv != obj.vertices.size())
+      fail(path, "only " + std::to_string(nv) + " of its " + std::to_string(obj.vertices.size()) +
                      " vertices could be read");
-    if (nf < obj_counts.second)
-      out.warnings.push_back(std::to_string(obj_counts.second - nf) +
-                             " degenerate faces were dropped by the reader");
+    if (nf < obj.faces)
+      out.warnings.push_back(std::to_string(obj.faces - nf) + " degenerate faces were dropped by the reader");
+  }
+  // Full double precision where the format's text has it (OpenMesh rounds
+  // OBJ and OFF coordinates to float); the float values confirm the order.
+  std::vector<vec3d> exact;
+  if (format == mesh_format::obj) exact = std::move(obj.vertices);
+  if (format == mesh_format::off) exact = scan_off(path, nv);
+  if (exact.size() == nv) {
+    bool same = true;
+    for (std::size_t i = 0; i < nv && same; ++i) {
+      const vec3d d = exact[i] - out.positions[i];
+      const double scale = std::abs(exact[i].x) + std::abs(exact[i].y) + std::abs(exact[i].z) + 1e-30;
+      same = std::abs(d.x) + std::abs(d.y) + std::abs(d.z) <= 1e-6 * scale;
+    }
+    if (same) out.positions = std::move(exact);
   }
   return out;
 }

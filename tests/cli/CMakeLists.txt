@@ -1,1 +1,11 @@
-
+# tween_cli end to end (tests/cli/test_cli.py): Debian's Python, with numpy
+# and scipy as independent references, and Node for the Khronos validator.
+set(POSETWEEN_TEST_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy and scipy for the CLI tests")
+find_program(POSETWEEN_NODE node REQUIRED)
+foreach(group frames gltf report_and_usage bad_input)
+  add_test(NAME cli.${group}
+           COMMAND ${POSETWEEN_TEST_PYTHON} -W ignore::ResourceWarning -m unittest -v test_cli.${group}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.${group} PROPERTIES LABELS cli ENVIRONMENT
+    "TWEEN_CLI=$<TARGET_FILE:tween_cli>;GLTF_VALIDATE=${PROJECT_SOURCE_DIR}/tests/gltf/validate.js;EXAMPLE_DATA=${PROJECT_SOURCE_DIR}/examples/data")
+endforeach()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# One command from a fresh clone: installs every dependency (Debian packages,
+# through sudo when not root), builds posetween and tween_cli, and runs the
+# main job on the bundled example: the cube in examples/data turned and
+# moved, written as an OBJ frame sequence and as an animated GLB under out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/install-deps.sh "$@"
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DPOSETWEEN_BUILD_TESTS=OFF
+cmake --build build/release -j "$(nproc)"
+
+cli=build/release/tools/tween_cli
+"$cli" examples/data/cube_start.obj examples/data/cube_end.obj -n 48 -o out/frames/frame_%04d.obj
+"$cli" examples/data/cube_start.obj examples/data/cube_end.obj -n 48 -o out/cube.glb --fps 24
+echo "setup.sh: done. Frames in out/frames/, animation in out/cube.glb; tween_cli is $cli"

@@ -1,0 +1,175 @@
+"""Small readers and writers of the mesh formats tween_cli handles, written
+independently of it, so that the tests check its files against their specs
+and not against its own code."""
+import json
+import struct
+
+import numpy as np
+
+
+def write_obj(path, v, faces, uv=None, vn=None, digits=17):
+    with open(path, "w") as f:
+        for p in v:
+            f.write("v %s\n" % " ".join("%.*g" % (digits, c) for c in p))
+        if uv is not None:
+            for t in uv:
+                f.write("vt %r %r\n" % (float(t[0]), float(t[1])))
+        if vn is not None:
+            for n in vn:
+                f.write("vn %s\n" % " ".join("%.17g" % c for c in n))
+        for face in faces:
+            if uv is not None and vn is not None:
+                f.write("f %s\n" % " ".join("%d/%d/%d" % (i + 1, i + 1, i + 1) for i in face))
+            elif uv is not None:
+                f.write("f %s\n" % " ".join("%d/%d" % (i + 1, i + 1) for i in face))
+            else:
+                f.write("f %s\n" % " ".join(str(i + 1) for i in face))
+
+
+def read_obj(path):
+    v, vt, vn, faces = [], [], [], []
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if not w:
+                continue
+            if w[0] == "v":
+                v.append([float(x) for x in w[1:4]])
+            elif w[0] == "vt":
+                vt.append([float(x) for x in w[1:3]])
+            elif w[0] == "vn":
+                vn.append([float(x) for x in w[1:4]])
+            elif w[0] == "f":
+                faces.append([int(c.split("/")[0]) - 1 for c in w[1:]])
+    return np.array(v), np.array(vt), np.array(vn), faces
+
+
+def write_ply_ascii(path, v, faces):
+    with open(path, "w") as f:
+        f.write("ply\nformat ascii 1.0\nelement vertex %d\n" % len(v))
+        f.write("property float x\nproperty float y\nproperty float z\n")
+        f.write("element face %d\nproperty list uchar int vertex_indices\nend_header\n" % len(faces))
+        for p in v:
+            f.write("%.9g %.9g %.9g\n" % tuple(p))
+        for face in faces:
+            f.write("%d %s\n" % (len(face), " ".join(map(str, face))))
+
+
+def read_ply_binary(path):
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode().splitlines()
+    assert header[1] == "format binary_little_endian 1.0", header[1]
+    nv = nf = 0
+    props = []
+    element = None
+    for line in header:
+        w = line.split()
+        if w[0] == "element":
+            element = w[1]
+            if element == "vertex":
+                nv = int(w[2])
+            if element == "face":
+                nf = int(w[2])
+        if w[0] == "property" and element == "vertex":
+            assert w[1] == "float"
+            props.append(w[2])
+    k = len(props)
+    verts = np.frombuffer(data, dtype="<f4", count=nv * k, offset=end).reshape(nv, k)
+    pos = end + nv * k * 4
+    faces = []
+    for _ in range(nf):
+        n = data[pos]
+        faces.append(list(struct.unpack_from("<%di" % n, data, pos + 1)))
+        pos += 1 + 4 * n
+    assert pos == len(data), "trailing bytes in PLY"
+    cols = {name: verts[:, i] for i, name in enumerate(props)}
+    return np.stack([cols["x"], cols["y"], cols["z"]], axis=1).astype(float), faces, cols
+
+
+def read_off(path):
+    tokens = open(path).read().split()
+    assert tokens[0] == "OFF"
+    nv, nf = int(tokens[1]), int(tokens[2])
+    vals = tokens[4:]
+    v = np.array([float(x) for x in vals[: 3 * nv]]).reshape(nv, 3)
+    faces, i = [], 3 * nv
+    for _ in range(nf):
+        n = int(vals[i])
+        faces.append([int(x) for x in vals[i + 1 : i + 1 + n]])
+        i += 1 + n
+    return v, faces
+
+
+def read_stl_binary(path):
+    data = open(path, "rb").read()
+    (n,) = struct.unpack_from("<I", data, 80)
+    assert len(data) == 84 + 50 * n, "binary STL size"
+    tris = []
+    for i in range(n):
+        vals = struct.unpack_from("<12f", data, 84 + 50 * i)
+        tris.append(np.array(vals[3:]).reshape(3, 3))
+    return np.array(tris)
+
+
+def read_glb(path):
+    """The JSON and binary chunk of a GLB (glTF 2.0 binary container)."""
+    data = open(path, "rb").read()
+    magic, version, length = struct.unpack_from("<III", data, 0)
+    assert magic == 0x46546C67 and version == 2 and length == len(data)
+    jlen, jtype = struct.unpack_from("<II", data, 12)
+    assert jtype == 0x4E4F534A
+    doc = json.loads(data[20 : 20 + jlen])
+    binary = b""
+    if 20 + jlen < len(data):
+        blen, btype = struct.unpack_from("<II", data, 20 + jlen)
+        assert btype == 0x004E4942
+        binary = data[28 + jlen : 28 + jlen + blen]
+    return doc, binary
+
+
+def accessor(doc, binary, index):
+    a = doc["accessors"][index]
+    view = doc["bufferViews"][a["bufferView"]]
+    width = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}[a["type"]]
+    dtype = {5126: "<f4", 5125: "<u4", 5123: "<u2"}[a["componentType"]]
+    start = view.get("byteOffset", 0) + a.get("byteOffset", 0)
+    arr = np.frombuffer(binary, dtype=dtype, count=a["count"] * width, offset=start)
+    return arr.reshape(a["count"], width) if width > 1 else arr
+
+
+def write_gltf(path, v, faces, translation=None, rotation=None, scale=None, parent_translation=None):
+    """A minimal .gltf with an embedded buffer and an optional node hierarchy."""
+    import base64
+
+    pos = np.asarray(v, dtype="<f4")
+    idx = np.asarray([i for f in faces for i in f], dtype="<u4")
+    blob = pos.tobytes() + idx.tobytes()
+    node = {"mesh": 0}
+    if translation is not None:
+        node["translation"] = list(map(float, translation))
+    if rotation is not None:
+        node["rotation"] = list(map(float, rotation))
+    if scale is not None:
+        node["scale"] = list(map(float, scale))
+    nodes = [node]
+    roots = [0]
+    if parent_translation is not None:
+        nodes.append({"children": [0], "translation": list(map(float, parent_translation))})
+        roots = [1]
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": roots}],
+        "nodes": nodes,
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": pos.nbytes},
+                        {"buffer": 0, "byteOffset": pos.nbytes, "byteLength": idx.nbytes}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": len(pos), "type": "VEC3",
+                       "min": pos.min(axis=0).tolist(), "max": pos.max(axis=0).tolist()},
+                      {"bufferView": 1, "componentType": 5125, "count": len(idx), "type": "SCALAR"}],
+    }
+    with open(path, "w") as f:
+        json.dump(doc, f)

@@ -1,0 +1,451 @@
+"""tween_cli end to end: runs the built executable on generated and bundled
+meshes and checks the files it writes, its report and its exit codes.
+
+Environment: TWEEN_CLI (the executable), GLTF_VALIDATE (tests/gltf/validate.js),
+EXAMPLE_DATA (examples/data). References: scipy's Rotation, numpy."""
+import json
+import os
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+sys.path.insert(0, os.path.dirname(__file__))
+import meshfiles as mf  # noqa: E402
+
+CLI = os.environ["TWEEN_CLI"]
+VALIDATE = os.environ.get("GLTF_VALIDATE")
+DATA = os.environ.get("EXAMPLE_DATA")
+FLOAT_TOL = 2e-6  # text and float32 outputs carry float precision (relative to size ~3)
+
+
+def run(*args, env_prefix=None):
+    cmd = [CLI] + [str(a) for a in args]
+    if env_prefix:
+        cmd = env_prefix + cmd
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def torus(n_major=16, n_minor=8):
+    """An asymmetric torus-like ring (no symmetry, so the pose is unique),
+    quads, with UVs."""
+    v, uv, faces = [], [], []
+    for i in range(n_major):
+        a = 2 * np.pi * i / n_major
+        for j in range(n_minor):
+            b = 2 * np.pi * j / n_minor
+            r = 0.3 + 0.1 * np.cos(a)
+            v.append([(1.0 + r * np.cos(b)) * np.cos(a) * 1.5, (1.0 + r * np.cos(b)) * np.sin(a), r * np.sin(b) + 0.2 * np.sin(a)])
+            uv.append([i / n_major, j / n_minor])
+    for i in range(n_major):
+        for j in range(n_minor):
+            a, b = i * n_minor + j, ((i + 1) % n_major) * n_minor + j
+            c, d = ((i + 1) % n_major) * n_minor + (j + 1) % n_minor, i * n_minor + (j + 1) % n_minor
+            faces.append([a, b, c, d])
+    return np.array(v), np.array(uv), faces
+
+
+ROT = Rotation.from_rotvec(np.array([0.3, -0.8, 0.5]) / np.linalg.norm([0.3, -0.8, 0.5]) * 2.1)
+TRANS = np.array([2.0, -1.0, 0.5])
+
+
+def close(actual, desired, atol, msg=""):
+    """Absolute comparison only (numpy's default rtol=1e-7 would hide a
+    float-rounded coordinate)."""
+    np.testing.assert_allclose(actual, desired, rtol=0, atol=atol, err_msg=msg)
+
+
+def kabsch(a, b):
+    """Best rotation and rms from a to b (scipy's align_vectors)."""
+    ca, cb = a.mean(axis=0), b.mean(axis=0)
+    r, _ = Rotation.align_vectors(b - cb, a - ca)
+    rms = np.sqrt(np.mean(np.sum((r.apply(a - ca) + cb - b) ** 2, axis=1)))
+    return r, rms
+
+
+class cli_case(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="tween_cli_test_")
+        self.v, self.uv, self.faces = torus()
+        self.start = os.path.join(self.dir, "start.obj")
+        self.end = os.path.join(self.dir, "end.obj")
+        mf.write_obj(self.start, self.v, self.faces, uv=self.uv)
+        mf.write_obj(self.end, ROT.apply(self.v) + TRANS, self.faces, uv=self.uv)
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def path(self, *parts):
+        return os.path.join(self.dir, *parts)
+
+    def files_under(self, sub=""):
+        out = []
+        for root, _, files in os.walk(self.path(sub)):
+            out += [os.path.relpath(os.path.join(root, f), self.dir) for f in files]
+        return sorted(out)
+
+    def assert_ok(self, *args):
+        rc, out, err = run(*args)
+        self.assertEqual(rc, 0, "tween_cli failed: " + err)
+        return out, err
+
+    def assert_fails(self, code, *args, says=()):
+        before = self.files_under()
+        rc, out, err = run(*args)
+        self.assertEqual(rc, code, "exit %d, expected %d; stderr: %s" % (rc, code, err))
+        for s in says:
+            self.assertIn(s, err)
+        self.assertEqual(self.files_under(), before, "a failed run left files behind")
+        return err
+
+
+class frames(cli_case):
+    def test_obj_frames_are_rigid_and_turn_linearly(self):
+        n = 9
+        self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("out", "frame_%04d.obj"))
+        names = sorted(os.listdir(self.path("out")))
+        self.assertEqual(names, ["frame_%04d.obj" % k for k in range(n)])
+        total = ROT.magnitude()
+        centroids = []
+        for k in range(n):
+            t = k / (n - 1)
+            v, vt, _, faces = mf.read_obj(self.path("out", names[k]))
+            self.assertEqual(faces, self.faces)  # polygons kept, same order, same vertex order
+            close(vt, self.uv, atol=1e-7)  # UVs unchanged
+            r, rms = kabsch(self.v, v)
+            self.assertLess(rms, FLOAT_TOL, "frame %d is not a rigid image of the start" % k)
+            self.assertAlmostEqual(r.magnitude(), t * total, delta=2e-6)
+            # Always about the same axis.
+            if 0 < k:
+                axis = r.as_rotvec() / r.magnitude()
+                close(axis, ROT.as_rotvec() / total, atol=2e-6)
+            centroids.append(v.mean(axis=0))
+        # The centroid moves on a straight line at constant speed (decoupled).
+        c0, c1 = self.v.mean(axis=0), (ROT.apply(self.v) + TRANS).mean(axis=0)
+        for k, c in enumerate(centroids):
+            close(c, c0 + (c1 - c0) * k / (n - 1), atol=FLOAT_TOL)
+        # Endpoints exact (to the text's float precision).
+        close(mf.read_obj(self.path("out", names[0]))[0], self.v, atol=1e-6)
+        close(mf.read_obj(self.path("out", names[-1]))[0], ROT.apply(self.v) + TRANS, atol=1e-6)
+
+    def test_noisy_end_pose_is_reached_exactly(self):
+        rng = np.random.default_rng(7)
+        noisy = ROT.apply(self.v) + TRANS + rng.normal(0, 1e-5, self.v.shape)
+        mf.write_obj(self.end, noisy, self.faces, uv=self.uv)
+        self.assert_ok(self.start, self.end, "-n", 5, "-o", self.path("f_%d.obj"), "--precision", 17)
+        close(mf.read_obj(self.path("f_0.obj"))[0], self.v, atol=1e-15)
+        close(mf.read_obj(self.path("f_4.obj"))[0], noisy, atol=1e-15)
+
+    def test_ply_off_stl_sequences(self):
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("p", "f%02d.ply"))
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("o", "f%02d.off"))
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("s", "f%02d.stl"))
+        mid = ROT.from_rotvec(ROT.as_rotvec() / 2)
+        c0 = self.v.mean(axis=0)
+        want = mid.apply(self.v - c0) + c0 + ((ROT.apply(self.v) + TRANS).mean(axis=0) - c0) / 2
+        v, faces, cols = mf.read_ply_binary(self.path("p", "f01.ply"))
+        close(v, want, atol=FLOAT_TOL)
+        self.assertEqual(faces, self.faces)
+        close(np.stack([cols["u"], cols["v"]], axis=1), self.uv, atol=1e-7)
+        v, faces = mf.read_off(self.path("o", "f01.off"))
+        close(v, want, atol=FLOAT_TOL)
+        self.assertEqual(faces, self.faces)
+        tris = mf.read_stl_binary(self.path("s", "f01.stl"))
+        self.assertEqual(len(tris), 2 * len(self.faces))  # quads fan-split
+        close(tris[0], want[[self.faces[0][0], self.faces[0][1], self.faces[0][2]]], atol=FLOAT_TOL)
+
+    def test_outputs_read_back_as_inputs(self):
+        # What tween_cli writes, it reads: PLY, OFF and GLB frames as poses.
+        for ext in ("ply", "off", "glb"):
+            self.assert_ok(self.start, self.end, "-n", 2, "-o", self.path(ext, "f%d." + ext))
+            out, _ = self.assert_ok(self.path(ext, "f0." + ext), self.path(ext, "f1." + ext), "-n", 2,
+                                    "-o", self.path(ext + "2", "g%d.obj"), "--json")
+            rep = json.loads(out)
+            r = Rotation.from_quat(rep["transform"]["rotation"])
+            self.assertLess((r.inv() * ROT).magnitude(), 1e-6, ext)
+
+    def test_start_number_and_frame_range_match_full_run(self):
+        self.assert_ok(self.start, self.end, "-n", 12, "-o", self.path("full", "f_%03d.obj"), "--start-number", 100)
+        self.assertEqual(sorted(os.listdir(self.path("full")))[0], "f_100.obj")
+        self.assert_ok(self.start, self.end, "-n", 12, "-o", self.path("part", "f_%03d.obj"), "--start-number", 100,
+                       "--frame-range", "4:7")
+        part = sorted(os.listdir(self.path("part")))
+        self.assertEqual(part, ["f_%03d.obj" % k for k in range(104, 108)])
+        for name in part:
+            with open(self.path("full", name), "rb") as a, open(self.path("part", name), "rb") as b:
+                self.assertEqual(a.read(), b.read(), name)
+
+    def test_screw_motion_keeps_the_axis_fixed(self):
+        # A pure rotation about an axis through (3, 0, 0): the screw keeps
+        # that axis fixed, and every frame is rigid.
+        axis = np.array([0.0, 0.0, 1.0])
+        center = np.array([3.0, 0.0, 0.0])
+        r = Rotation.from_rotvec(axis * 1.7)
+        mf.write_obj(self.end, r.apply(self.v - center) + center, self.faces, uv=self.uv)
+        probe = np.vstack([self.v, [center, center + axis]])
+        # Add the axis points as loose vertices to watch them.
+        mf.write_obj(self.start, probe, self.faces, uv=np.vstack([self.uv, [[0, 0], [0, 0]]]))
+        mf.write_obj(self.end, r.apply(probe - center) + center, self.faces, uv=np.vstack([self.uv, [[0, 0], [0, 0]]]))
+        self.assert_ok(self.start, self.end, "-n", 5, "-o", self.path("s", "f%d.obj"), "--motion", "screw")
+        for k in range(5):
+            v = mf.read_obj(self.path("s", "f%d.obj" % k))[0]
+            close(v[-2:], probe[-2:], atol=FLOAT_TOL)
+            self.assertAlmostEqual(kabsch(probe, v)[0].magnitude(), 1.7 * k / 4, delta=2e-6)
+
+    def test_pivot_options(self):
+        for pivot, c in (("origin", np.zeros(3)), ("1,2,3", np.array([1.0, 2.0, 3.0]))):
+            self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path(pivot, "f%d.obj"), "--pivot", pivot)
+            v = mf.read_obj(self.path(pivot, "f1.obj"))[0]
+            # The pivot point's image moves straight: X_half(c) = (c + X(c)) / 2.
+            r, _ = kabsch(self.v, v)
+            image = r.apply(c - self.v.mean(axis=0)) + v.mean(axis=0)
+            close(image, (c + ROT.apply(c) + TRANS) / 2, atol=1e-5)
+
+    def test_bundled_example(self):
+        self.assert_ok(os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj"), "-n", 4,
+                       "-o", self.path("cube", "f%d.obj"))
+        v, vt, vn, faces = mf.read_obj(self.path("cube", "f2.obj"))
+        self.assertEqual(len(v), 24)
+        self.assertEqual(len(faces), 6)
+        self.assertTrue(all(len(f) == 4 for f in faces))
+        self.assertEqual(len(vn), 24)
+        close(np.linalg.norm(vn, axis=1), 1, atol=1e-6)
+
+    def test_memory_does_not_grow_with_frames(self):
+        v, uv, faces = torus(200, 100)  # 20k vertices
+        mf.write_obj(self.start, v, faces, uv=uv)
+        mf.write_obj(self.end, ROT.apply(v) + TRANS, faces, uv=uv)
+
+        def peak_kib(n):
+            code = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True, capture_output=True);"
+                    "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+            out = subprocess.run([sys.executable, "-c", code, CLI, self.start, self.end, "-n", str(n),
+                                  "-o", self.path("m%d" % n, "f%03d.obj"), "--threads", "2"],
+                                 capture_output=True, text=True, check=True).stdout
+            return int(out)
+
+        small, large = peak_kib(10), peak_kib(60)
+        self.assertLess(large, small * 1.10, "peak RSS %d KiB for 60 frames vs %d KiB for 10" % (large, small))
+
+
+class gltf(cli_case):
+    def validate(self, *files):
+        if not VALIDATE:
+            self.skipTest("GLTF_VALIDATE not set")
+        p = subprocess.run(["node", VALIDATE] + list(files), capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        for line in p.stdout.splitlines():
+            if not line.startswith(" "):
+                self.assertIn(": 0 errors, 0 warnings", line)
+
+    def test_the_validator_catches_errors(self):
+        # The check below is only worth something if the validator can fail.
+        if not VALIDATE:
+            self.skipTest("GLTF_VALIDATE not set")
+        mf.write_gltf(self.path("bad.gltf"), self.v, [f[:3] for f in self.faces])
+        doc = json.load(open(self.path("bad.gltf")))
+        del doc["accessors"][0]["min"]  # required on POSITION
+        doc["accessors"][1]["count"] += 3  # indices past the buffer
+        json.dump(doc, open(self.path("bad.gltf"), "w"))
+        p = subprocess.run(["node", VALIDATE, self.path("bad.gltf")], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+
+    def test_animated_glb_is_valid_and_matches_obj_frames(self):
+        n, fps = 13, 30
+        self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("anim.glb"), "--fps", fps)
+        self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("obj", "f%02d.obj"))
+        self.validate(self.path("anim.glb"))
+        doc, binary = mf.read_glb(self.path("anim.glb"))
+        self.assertEqual(len(doc["nodes"]), 1)
+        self.assertEqual(len(doc["meshes"]), 1)
+        anim = doc["animations"][0]
+        self.assertEqual({c["target"]["path"] for c in anim["channels"]}, {"translation", "rotation"})
+        for s in anim["samplers"]:
+            self.assertEqual(s["interpolation"], "LINEAR")
+        times = mf.accessor(doc, binary, anim["samplers"][0]["input"])
+        close(times, np.arange(n) / fps, atol=1e-7)  # one key per frame at k / fps
+        chan = {c["target"]["path"]: anim["samplers"][c["sampler"]]["output"] for c in anim["channels"]}
+        tr = mf.accessor(doc, binary, chan["translation"])
+        ro = mf.accessor(doc, binary, chan["rotation"])
+        prim = doc["meshes"][0]["primitives"][0]
+        self.assertEqual(prim["mode"], 4)
+        local = mf.accessor(doc, binary, prim["attributes"]["POSITION"]).astype(float)
+        for k in range(n):
+            world = Rotation.from_quat(ro[k]).apply(local) + tr[k]
+            obj = mf.read_obj(self.path("obj", "f%02d.obj" % k))[0]
+            close(world, obj, 1e-5, "key %d" % k)
+            if k:
+                self.assertGreaterEqual(float(np.dot(ro[k], ro[k - 1])), 0)  # keys in one hemisphere
+
+    def test_gltf_text_output_and_static_glb_frames(self):
+        self.assert_ok(self.start, self.end, "-n", 4, "-o", self.path("anim.gltf"))
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("g", "f%d.glb"))
+        self.validate(self.path("anim.gltf"), self.path("g", "f0.glb"), self.path("g", "f2.glb"))
+        doc, binary = mf.read_glb(self.path("g", "f2.glb"))
+        pos = mf.accessor(doc, binary, doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"])
+        close(pos, ROT.apply(self.v) + TRANS, atol=FLOAT_TOL)
+
+    def test_gltf_input_applies_node_transforms(self):
+        tri = [f[:3] for f in self.faces] + [[f[0], f[2], f[3]] for f in self.faces]
+        q = Rotation.from_rotvec([0.2, 0.1, -0.4])
+        # The start pose is stored in local coordinates under a node transform.
+        mf.write_gltf(self.path("a.gltf"), q.inv().apply(self.v - [1, 2, 3]), tri, translation=[0, 0, 0],
+                      rotation=q.as_quat(), parent_translation=[1, 2, 3])
+        mf.write_obj(self.path("b.obj"), ROT.apply(self.v) + TRANS, tri)
+        out, _ = self.assert_ok(self.path("a.gltf"), self.path("b.obj"), "-n", 2, "-o", self.path("x", "f%d.obj"), "--json")
+        rep = json.loads(out)
+        self.assertLess(rep["rms"], 1e-5)
+        self.assertLess((Rotation.from_quat(rep["transform"]["rotation"]).inv() * ROT).magnitude(), 1e-6)
+        close(mf.read_obj(self.path("x", "f0.obj"))[0], self.v, atol=1e-5)
+
+
+class report_and_usage(cli_case):
+    def test_json_report(self):
+        out, err = self.assert_ok(self.start, self.end, "-n", 7, "-o", self.path("j", "f%d.obj"), "--json")
+        rep = json.loads(out)
+        self.assertEqual(rep["status"], "ok")
+        self.assertEqual(rep["frames"], 7)
+        self.assertEqual(len(rep["outputs"]), 7)
+        self.assertTrue(all(os.path.exists(p) for p in rep["outputs"]))
+        self.assertLess(rep["rms"], 1e-14)
+        self.assertLessEqual(rep["rms"], rep["max_error"] + 1e-300)
+        r = Rotation.from_quat(rep["transform"]["rotation"])
+        self.assertLess((r.inv() * ROT).magnitude(), 1e-12)
+        c = self.v.mean(axis=0)
+        close(rep["transform"]["translation"], TRANS, atol=1e-12)
+        close(rep["pivot"], c, atol=1e-12)
+        self.assertIn("wrote 7 frames", err)  # human messages go to stderr
+
+    def test_quiet_help_version(self):
+        _, err = self.assert_ok(self.start, self.end, "-n", 2, "-o", self.path("q", "f%d.obj"), "-q")
+        self.assertEqual(err, "")
+        rc, out, _ = run("--help")
+        self.assertEqual(rc, 0)
+        for opt in ("--frames", "--output", "--motion", "--pivot", "--tolerance", "--fps", "--start-number",
+                    "--frame-range", "--precision", "--json", "--quiet"):
+            self.assertIn(opt, out)
+        rc, out, _ = run("--version")
+        self.assertEqual(rc, 0)
+        self.assertRegex(out, r"tween_cli \(posetween\) \d+\.\d+\.\d+")
+
+    def test_usage_errors_exit_2(self):
+        o = self.path("u", "f%d.obj")
+        self.assert_fails(2, self.start, self.end, "-n", 1, "-o", o, says=["at least 2 frames"])
+        self.assert_fails(2, self.start, self.end, "-o", o)
+        self.assert_fails(2, self.start, "-n", 3, "-o", o)
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("anim.obj"), says=["frame pattern"])
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("f%d_%d.obj"), says=["more than one"])
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("f%s.obj"))
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("f%d.xyz"), says=["unsupported output"])
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--frame-range", "2:5", says=["--frame-range"])
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--frame-range", "x")
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--motion", "wobble")
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--pivot", "1,2")
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--bogus")
+        self.assert_fails(2, self.start, self.end, self.end, "-n", 3, "-o", o, says=["exactly 2"])
+
+    def test_never_overwrites_an_input(self):
+        shutil.copy(self.start, self.path("f0.obj"))
+        before = open(self.path("f0.obj"), "rb").read()
+        err = self.assert_fails(2, self.path("f0.obj"), self.end, "-n", 3, "-o", self.path("f%d.obj"),
+                                says=["refusing to overwrite"])
+        self.assertIn("f0.obj", err)
+        self.assertEqual(open(self.path("f0.obj"), "rb").read(), before)
+
+
+class bad_input(cli_case):
+    def fails_on(self, name, content, *says, code=1):
+        p = self.path(name)
+        with open(p, "wb") as f:
+            f.write(content if isinstance(content, bytes) else content.encode())
+        err = self.assert_fails(code, p, self.end, "-n", 3, "-o", self.path("out", "f%d.obj"), says=says)
+        self.assertIn(name, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, "one clear line: " + err)
+        return err
+
+    def test_missing_unsupported_empty_garbage(self):
+        self.assert_fails(1, self.path("nope.obj"), self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), says=["nope.obj", "no such file"])
+        self.fails_on("mesh.xyz", "v 0 0 0\n", "unsupported format")
+        self.fails_on("empty.obj", "", "empty file")
+        self.fails_on("garbage.obj", "this is not a mesh\n\x00\x01\x02", "no vertices")
+        self.fails_on("garbage.ply", "not a ply", "not a PLY file")
+        self.fails_on("garbage.stl", "xx", "not an STL")
+        self.fails_on("garbage.glb", b"glTF\x02\x00\x00\x00\x10\x00\x00\x00junk", "not a valid GLB")
+        os.mkdir(self.path("dir.obj"))
+        self.assert_fails(1, self.path("dir.obj"), self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), says=["is a directory"])
+
+    def test_truncated_and_absurd_headers(self):
+        mf.write_ply_ascii(self.path("good.ply"), self.v, self.faces)
+        text = open(self.path("good.ply")).read()
+        self.fails_on("truncated.ply", text[: len(text) // 2], "truncated")
+        header = text[: text.index("end_header")].replace("element vertex %d" % len(self.v), "element vertex 4000000000")
+        self.fails_on("absurd.ply", header + "end_header\n0 0 0\n", "vertices")
+        self.fails_on("absurd.off", "OFF\n900000000 900000000 0\n0 0 0\n", "header declares 900000000 vertices")
+        self.fails_on("short.stl", b"\x00" * 80 + (1000).to_bytes(4, "little") + b"\x00" * 100, "truncated or corrupt binary STL")
+
+    def test_non_finite_coordinates(self):
+        v = self.v.copy()
+        v[5, 1] = np.nan
+        mf.write_obj(self.path("nan.obj"), v, self.faces)
+        self.assert_fails(1, self.path("nan.obj"), self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), says=["non-finite", "nan.obj"])
+        v[5, 1] = np.inf
+        mf.write_ply_ascii(self.path("inf.ply"), v, self.faces)
+        self.assert_fails(1, self.path("inf.ply"), self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), says=["non-finite"])
+
+    def test_different_meshes(self):
+        mf.write_obj(self.path("fewer.obj"), self.v[:-1], [f for f in self.faces if max(f) < len(self.v) - 1])
+        self.assert_fails(1, self.start, self.path("fewer.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                          says=["fewer.obj", "vertices", "same mesh"])
+        faces = [list(reversed(f)) if i == 3 else f for i, f in enumerate(self.faces)]
+        mf.write_obj(self.path("faces.obj"), ROT.apply(self.v) + TRANS, faces, uv=self.uv)
+        self.assert_fails(1, self.start, self.path("faces.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                          says=["faces differ", "face 3"])
+
+    def test_non_rigid_poses(self):
+        bent = ROT.apply(self.v * [1.0, 1.0, 1.3]) + TRANS
+        mf.write_obj(self.path("bent.obj"), bent, self.faces, uv=self.uv)
+        err = self.assert_fails(1, self.start, self.path("bent.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                                says=["not a rigid motion", "rms", "tolerance"])
+        # Shuffled vertex order is caught the same way.
+        perm = np.random.default_rng(1).permutation(len(self.v))
+        mf.write_obj(self.path("shuffled.obj"), (ROT.apply(self.v) + TRANS)[perm], self.faces, uv=self.uv)
+        self.assert_fails(1, self.start, self.path("shuffled.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                          says=["vertices", "orders"])
+        # --tolerance relaxes the check.
+        self.assert_ok(self.start, self.path("bent.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"), "--tolerance", "1")
+
+    def test_collinear_mesh_warns_and_proceeds(self):
+        line = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], float)
+        mf.write_obj(self.path("l0.obj"), line, [])
+        mf.write_obj(self.path("l1.obj"), ROT.apply(line) + TRANS, [])
+        out, err = self.assert_ok(self.path("l0.obj"), self.path("l1.obj"), "-n", 3, "-o", self.path("l", "f%d.obj"), "--json")
+        self.assertIn("warning", err)
+        self.assertIn("collinear", err)
+        self.assertEqual(json.loads(out)["status"], "degenerate")
+        close(mf.read_obj(self.path("l", "f2.obj"))[0], ROT.apply(line) + TRANS, atol=1e-6)
+
+    def test_write_failures_leave_nothing(self):
+        # A file where a directory should be.
+        open(self.path("plain"), "w").close()
+        self.assert_fails(1, self.start, self.end, "-n", 3, "-o", self.path("plain", "f%d.obj"), says=["not a directory"])
+        # A directory that cannot be created (even by root).
+        rc, _, err = run(self.start, self.end, "-n", 3, "-o", "/proc/posetween_test/f%d.obj")
+        self.assertEqual(rc, 1, err)
+        self.assertIn("cannot create directory", err)
+        # A full disk: a file-size limit makes the writes fail part way.
+        before = self.files_under()
+        rc, _, err = run(self.start, self.end, "-n", 20, "-o", self.path("full", "f%02d.obj"),
+                         env_prefix=["bash", "-c", 'ulimit -f 4; exec "$@"', "limit"])
+        self.assertEqual(rc, 1, err)
+        self.assertIn("write failed", err)
+        self.assertEqual(self.files_under(), before, "a failed run left files behind")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
