@@ -5,4 +5,6 @@ add_executable(fit_bench fit_bench.cpp)
 target_link_libraries(fit_bench PRIVATE posetween::posetween posetween_warnings
                       benchmark::benchmark Eigen3::Eigen)
 # Benchmarks are measured by hand (see docs/benchmarks.md), never timed in tests.
-target_compile_options(fit_bench PRIVATE -O3 -march=x86-64-v2)
+target_compile_options(fit_bench PRIVATE -O3 -march=x86-64-v2
+  # GCC 12 warns inside Eigen's float umeyama (a known false array-bounds).
+  -Wno-array-bounds)

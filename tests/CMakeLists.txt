@@ -47,4 +47,5 @@ set_tests_properties(consumer.find_package consumer.add_subdirectory PROPERTIES 
 
 if(POSETWEEN_BUILD_TOOLS)
   add_subdirectory(cli)
+  add_subdirectory(render)
 endif()

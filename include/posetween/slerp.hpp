@@ -11,9 +11,10 @@ namespace posetween {
 
 namespace detail {
 
-/// Tolerance for "this quaternion is meant to be unit": rounding of a few
-/// products leaves |q| - 1 near eps; anything past sqrt(eps) is a caller bug.
-template <class T> T unit_tolerance() { return std::sqrt(eps<T>()); }
+/// Tolerance of the "unit quaternion" precondition. It catches quaternions
+/// that were never normalised, not rounding: one stored in float and used in
+/// double is unit to 6e-8 only, and must pass.
+template <class T> T unit_tolerance() { return T(1e-4); }
 
 template <class T> bool is_unit(const quat<T>& q) {
   return std::abs(q.norm() - T(1)) <= unit_tolerance<T>();
