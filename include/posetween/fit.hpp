@@ -125,56 +125,11 @@ template <class W> struct moments {
   bool bad_weight = false;
 };
 
-/// Points are taken in blocks of `lanes`: a block is first gathered (and
-/// widened, and shifted) into small arrays, then every sum is updated lane by
-/// lane, one sum per lane. Floating-point sums in a single chain cannot be
-/// reordered, so cannot be vectorised; independent lanes can.
+/// The points are visited in groups of `lanes`, each point of a group
+/// adding into its own set of sums: floating-point sums in one chain cannot
+/// be reordered (so neither pipelined nor vectorised); independent chains
+/// can. Summing 4 partial sums at the end changes rounding, not accuracy.
 constexpr std::size_t lanes = 4;
-
-/// A block of up to `lanes` points, widened to W and shifted by (oa, ob).
-template <class W> struct point_block {
-  W ax[lanes], ay[lanes], az[lanes], bx[lanes], by[lanes], bz[lanes], w[lanes];
-};
-
-template <class W, bool weighted, class T>
-void gather(point_block<W>& p, const point_view<T>& from, const point_view<T>& to, const T* weights,
-            std::size_t i, std::size_t count, const vec3<W>& oa, const vec3<W>& ob, bool& bad) {
-  if (count < lanes) {  // the last block: padded with weight 0
-    for (std::size_t l = count; l < lanes; ++l)
-      p.ax[l] = p.ay[l] = p.az[l] = p.bx[l] = p.by[l] = p.bz[l] = p.w[l] = W(0);
-  }
-  for (std::size_t l = 0; l < count; ++l) {
-    const T* pa = from.data + (i + l) * from.stride;
-    const T* pb = to.data + (i + l) * to.stride;
-    p.ax[l] = W(pa[0]) - oa.x; p.ay[l] = W(pa[1]) - oa.y; p.az[l] = W(pa[2]) - oa.z;
-    p.bx[l] = W(pb[0]) - ob.x; p.by[l] = W(pb[1]) - ob.y; p.bz[l] = W(pb[2]) - ob.z;
-    if (weighted) {
-      const T wi = weights[i + l];
-      bad |= !(wi >= T(0)) || !std::isfinite(wi);
-      p.w[l] = W(wi);
-    } else {
-      p.w[l] = W(1);
-    }
-  }
-}
-
-/// Runs body(block, use_weights) over all points in blocks of `lanes`;
-/// full blocks without weights skip the multiplications by 1.
-template <class W, bool weighted, class T, class Body>
-void for_blocks(const point_view<T>& from, const point_view<T>& to, const T* weights,
-                const vec3<W>& oa, const vec3<W>& ob, bool& bad, Body&& body) {
-  point_block<W> p;
-  const std::size_t n = from.count;
-  std::size_t i = 0;
-  for (; i + lanes <= n; i += lanes) {
-    gather<W, weighted>(p, from, to, weights, i, lanes, oa, ob, bad);
-    body(p, std::integral_constant<bool, weighted>());
-  }
-  if (i < n) {
-    gather<W, weighted>(p, from, to, weights, i, n - i, oa, ob, bad);
-    body(p, std::true_type());
-  }
-}
 
 /// One pass over the points: the moments about (oa, ob), in W.
 template <class W, bool weighted, class T>
@@ -183,27 +138,34 @@ moments<W> accumulate(const point_view<T>& from, const point_view<T>& to, const 
   constexpr std::size_t L = lanes;
   W sw[L] = {}, sa[3][L] = {}, sb[3][L] = {}, aa[6][L] = {}, ab[9][L] = {}, bb[L] = {};
   bool bad = false;
-  for_blocks<W, weighted>(from, to, weights, oa, ob, bad, [&](const point_block<W>& p, auto use_w) {
-    constexpr bool uw = decltype(use_w)::value;
-    for (std::size_t l = 0; l < L; ++l) {
-      const W w = p.w[l];
-      const W wax = uw ? w * p.ax[l] : p.ax[l];
-      const W way = uw ? w * p.ay[l] : p.ay[l];
-      const W waz = uw ? w * p.az[l] : p.az[l];
-      sw[l] += w;
-      sa[0][l] += wax; sa[1][l] += way; sa[2][l] += waz;
-      sb[0][l] += uw ? w * p.bx[l] : p.bx[l];
-      sb[1][l] += uw ? w * p.by[l] : p.by[l];
-      sb[2][l] += uw ? w * p.bz[l] : p.bz[l];
-      aa[0][l] += wax * p.ax[l]; aa[1][l] += wax * p.ay[l]; aa[2][l] += wax * p.az[l];
-      aa[3][l] += way * p.ay[l]; aa[4][l] += way * p.az[l]; aa[5][l] += waz * p.az[l];
-      ab[0][l] += wax * p.bx[l]; ab[1][l] += wax * p.by[l]; ab[2][l] += wax * p.bz[l];
-      ab[3][l] += way * p.bx[l]; ab[4][l] += way * p.by[l]; ab[5][l] += way * p.bz[l];
-      ab[6][l] += waz * p.bx[l]; ab[7][l] += waz * p.by[l]; ab[8][l] += waz * p.bz[l];
-      const W b2 = p.bx[l] * p.bx[l] + p.by[l] * p.by[l] + p.bz[l] * p.bz[l];
-      bb[l] += uw ? w * b2 : b2;
+  const std::size_t n = from.count;
+  const auto one = [&](std::size_t i, std::size_t l) {
+    const T* pa = from.data + i * from.stride;
+    const T* pb = to.data + i * to.stride;
+    W w = 1;
+    if (weighted) {
+      const T wi = weights[i];
+      bad |= !(wi >= T(0)) || !std::isfinite(wi);
+      w = W(wi);
     }
-  });
+    const W ax = W(pa[0]) - oa.x, ay = W(pa[1]) - oa.y, az = W(pa[2]) - oa.z;
+    const W bx = W(pb[0]) - ob.x, by = W(pb[1]) - ob.y, bz = W(pb[2]) - ob.z;
+    const W wax = weighted ? w * ax : ax, way = weighted ? w * ay : ay, waz = weighted ? w * az : az;
+    sw[l] += w;
+    sa[0][l] += wax; sa[1][l] += way; sa[2][l] += waz;
+    sb[0][l] += weighted ? w * bx : bx; sb[1][l] += weighted ? w * by : by; sb[2][l] += weighted ? w * bz : bz;
+    aa[0][l] += wax * ax; aa[1][l] += wax * ay; aa[2][l] += wax * az;
+    aa[3][l] += way * ay; aa[4][l] += way * az; aa[5][l] += waz * az;
+    ab[0][l] += wax * bx; ab[1][l] += wax * by; ab[2][l] += wax * bz;
+    ab[3][l] += way * bx; ab[4][l] += way * by; ab[5][l] += way * bz;
+    ab[6][l] += waz * bx; ab[7][l] += waz * by; ab[8][l] += waz * bz;
+    const W b2 = bx * bx + by * by + bz * bz;
+    bb[l] += weighted ? w * b2 : b2;
+  };
+  std::size_t i = 0;
+  for (; i + L <= n; i += L)
+    for (std::size_t l = 0; l < L; ++l) one(i + l, l);
+  for (std::size_t l = 0; i < n; ++i, ++l) one(i, l);
   moments<W> m;
   m.bad_weight = bad;
   for (std::size_t l = 0; l < L; ++l) {
@@ -226,19 +188,26 @@ void residuals(const point_view<T>& from, const point_view<T>& to, const T* weig
   const W r00 = sr[0][0], r01 = sr[1][0], r02 = sr[2][0];  // r_ij: row i, column j
   const W r10 = sr[0][1], r11 = sr[1][1], r12 = sr[2][1];
   const W r20 = sr[0][2], r21 = sr[1][2], r22 = sr[2][2];
-  bool unused = false;
-  for_blocks<W, weighted>(from, to, weights, ca, cb, unused, [&](const point_block<W>& p, auto use_w) {
-    constexpr bool uw = decltype(use_w)::value;
-    for (std::size_t l = 0; l < L; ++l) {
-      const W ex = r00 * p.ax[l] + r01 * p.ay[l] + r02 * p.az[l] - p.bx[l];
-      const W ey = r10 * p.ax[l] + r11 * p.ay[l] + r12 * p.az[l] - p.by[l];
-      const W ez = r20 * p.ax[l] + r21 * p.ay[l] + r22 * p.az[l] - p.bz[l];
-      const W e2 = ex * ex + ey * ey + ez * ez;
-      se[l] += uw ? p.w[l] * e2 : e2;
-      const W m2 = uw ? (p.w[l] > W(0) ? e2 : W(0)) : e2;
-      mx[l] = mx[l] < m2 ? m2 : mx[l];
-    }
-  });
+  const std::size_t n = from.count;
+  const T* pa = from.data;
+  const T* pb = to.data;
+  const auto one = [&](std::size_t i, std::size_t l) {
+    const T* a = pa + i * from.stride;
+    const T* b = pb + i * to.stride;
+    const W ax = W(a[0]) - ca.x, ay = W(a[1]) - ca.y, az = W(a[2]) - ca.z;
+    const W ex = r00 * ax + r01 * ay + r02 * az - (W(b[0]) - cb.x);
+    const W ey = r10 * ax + r11 * ay + r12 * az - (W(b[1]) - cb.y);
+    const W ez = r20 * ax + r21 * ay + r22 * az - (W(b[2]) - cb.z);
+    const W e2 = ex * ex + ey * ey + ez * ez;
+    const W w = weighted ? W(weights[i]) : W(1);
+    se[l] += weighted ? w * e2 : e2;
+    const W m2 = weighted ? (w > W(0) ? e2 : W(0)) : e2;
+    mx[l] = mx[l] < m2 ? m2 : mx[l];
+  };
+  std::size_t i = 0;
+  for (; i + L <= n; i += L)
+    for (std::size_t l = 0; l < L; ++l) one(i + l, l);
+  for (std::size_t l = 0; i < n; ++i, ++l) one(i, l);
   sum = 0;
   max2 = 0;
   for (std::size_t l = 0; l < L; ++l) {
