@@ -24,6 +24,6 @@ render() {
   grep -h '^render.py' "$out/blender.log"
 }
 render "$out/cube.glb" "$out/cube.gif" --resolution 480x270 --samples 24
-render "$out/cube.glb" "$out/cube.mp4" --resolution 1280x720 --samples 24
+render "$out/cube.glb" "$out/cube.mp4" --resolution 1280x720 --samples 12
 cp "$out/cube.gif" docs/demo.gif
 echo "demo.sh: wrote $out/cube.gif, $out/cube.mp4 and docs/demo.gif"

@@ -12,7 +12,7 @@ cmake --build build/test -j "$jobs"
 ctest --test-dir build/test --output-on-failure -j "$jobs"
 
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DPOSETWEEN_WERROR=ON \
+cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DPOSETWEEN_WERROR=ON -DPOSETWEEN_BUILD_EXAMPLES=OFF \
       -DCMAKE_CXX_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san"
 cmake --build build/sanitize -j "$jobs"
 # The consumer projects build posetween afresh without the flags, and the

@@ -29,20 +29,15 @@ target_link_libraries(posetween_headers_self_contained PRIVATE posetween::posetw
 
 # A consumer of the installed package (find_package) and one of the source
 # tree (add_subdirectory), each configured, built and run.
-add_test(NAME consumer.find_package
-         COMMAND ${CMAKE_COMMAND}
-           -DPOSETWEEN_SOURCE=${PROJECT_SOURCE_DIR}
-           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package
-           -DMODE=find_package
-           -DGENERATOR=${CMAKE_GENERATOR}
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-add_test(NAME consumer.add_subdirectory
-         COMMAND ${CMAKE_COMMAND}
-           -DPOSETWEEN_SOURCE=${PROJECT_SOURCE_DIR}
-           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_add_subdirectory
-           -DMODE=add_subdirectory
-           -DGENERATOR=${CMAKE_GENERATOR}
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+foreach(mode find_package add_subdirectory)
+  add_test(NAME consumer.${mode}
+           COMMAND ${CMAKE_COMMAND}
+             -DPOSETWEEN_SOURCE=${PROJECT_SOURCE_DIR}
+             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+             -DMODE=${mode}
+             -DGENERATOR=${CMAKE_GENERATOR}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+endforeach()
 set_tests_properties(consumer.find_package consumer.add_subdirectory PROPERTIES LABELS consumer)
 
 if(POSETWEEN_BUILD_TOOLS)

@@ -24,7 +24,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <OpenMesh/Core/Utils/Noncopyable.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <nlohmann/json.hpp>
 
@@ -372,8 +371,7 @@ int run(const settings& s, nlohmann::json& report, const messages& say) {
       while (done < count && !failed && !interrupted) {
         bar.update(done);
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        bool all_finished = next >= count + long(workers);
-        if (all_finished) break;
+        if (next >= count + long(workers)) break;  // every worker has taken its last, empty turn
       }
       for (auto& t : pool) t.join();
       bar.update(done);
@@ -443,9 +441,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", s.quiet, "no messages except warnings and errors");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e) == 0 ? 0 : 0;
-  } catch (const CLI::CallForVersion& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     app.exit(e);
     return 0;
   } catch (const CLI::ParseError& e) {

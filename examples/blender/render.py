@@ -159,7 +159,7 @@ def neutral_material():
     mat = bpy.data.materials.new("posetween neutral")
     mat.use_nodes = True
     bsdf = mat.node_tree.nodes.get("Principled BSDF")
-    bsdf.inputs["Base Color"].default_value = (0.23, 0.33, 0.5, 1.0)  # a calm slate blue
+    bsdf.inputs["Base Color"].default_value = (0.12, 0.22, 0.45, 1.0)  # a calm slate blue
     bsdf.inputs["Roughness"].default_value = 0.45
     return mat
 
@@ -182,7 +182,7 @@ def build_scene(objs, frames, args, width, height):
         ground.name = "posetween ground"
         gm = bpy.data.materials.new("posetween ground")
         gm.use_nodes = True
-        gm.node_tree.nodes.get("Principled BSDF").inputs["Base Color"].default_value = (0.7, 0.7, 0.7, 1.0)
+        gm.node_tree.nodes.get("Principled BSDF").inputs["Base Color"].default_value = (0.5, 0.5, 0.52, 1.0)
         ground.data.materials.append(gm)
 
     # Key light (sun, soft shadow) and a soft fill from the world.
@@ -251,6 +251,8 @@ def configure_render(args, width, height, fps):
         scene.display.shading.light = "STUDIO"
         scene.display.shading.show_shadows = True
     r.film_transparent = False
+    scene.view_settings.view_transform = "Filmic"
+    scene.view_settings.look = "Medium High Contrast"
 
 
 # --- output ------------------------------------------------------------------------

@@ -308,6 +308,8 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
                  caa[0][2] * (caa[0][1] * caa[1][2] - caa[1][1] * caa[0][2]);
     if (e2 > W(12) * f2 * ra2 && e3 > W(4) * f2 * e2) {
       rank = 3;
+    } else if (e2 > W(12) * f2 * ra2 && W(12) * e3 < f2 * e2) {
+      rank = 2;  // mu2 > 4 floor^2 and mu3 < floor^2 / 4: flat, and surely so
     } else {
       const auto e = detail::sym_eigen<W, 3>(caa);
       line = e.vectors[0];
