@@ -296,9 +296,18 @@ void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
 
 void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
                            const std::vector<vec3d>& local_positions, const std::vector<vec3d>& local_normals,
-                           const node_keys& keys) {
+                           const std::vector<vec3d>& displacement, const node_keys& keys) {
   builder b;
   b.add_mesh(topology, local_positions, local_normals);
+  const bool morph = !displacement.empty();
+  if (morph) {
+    std::vector<float> d;
+    for (const auto& v : displacement) { d.push_back(float(v.x)); d.push_back(float(v.y)); d.push_back(float(v.z)); }
+    const int target = b.add(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, displacement.size(),
+                             TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);  // min/max are required here too
+    b.model.meshes[0].primitives[0].targets.push_back({{"POSITION", target}});
+    b.model.meshes[0].weights = {0.0};
+  }
   tinygltf::Node node;
   node.name = "posetween";
   node.mesh = 0;
@@ -307,7 +316,7 @@ void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
   node.rotation = {q0.x, q0.y, q0.z, q0.w};
   b.add_scene(node);
 
-  std::vector<float> times, translations, rotations;
+  std::vector<float> times, translations, rotations, weights;
   posetween::quat<double> previous = keys.rotations[0];
   for (std::size_t k = 0; k < keys.times.size(); ++k) {
     times.push_back(float(keys.times[k]));
@@ -319,14 +328,18 @@ void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
     if (dot(q, previous) < 0) q = -q;
     previous = q;
     rotations.insert(rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+    if (morph) weights.push_back(float(keys.weights[k]));
   }
   const std::size_t n = keys.times.size();
   const int input = b.add(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, 0, true, 1);
   const int tr = b.add(translations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
   const int ro = b.add(rotations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, 0, false, 4);
+  std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
+  if (morph)
+    channels.emplace_back(b.add(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, 0, false, 1), "weights");
   tinygltf::Animation anim;
   anim.name = "posetween";
-  for (const auto& [output, target] : {std::pair<int, const char*>{tr, "translation"}, {ro, "rotation"}}) {
+  for (const auto& [output, target] : channels) {
     tinygltf::AnimationSampler s;
     s.input = input;
     s.output = output;

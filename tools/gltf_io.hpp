@@ -27,13 +27,17 @@ struct node_keys {
   std::vector<double> times;                      // seconds, increasing
   std::vector<vec3d> translations;                // node translation per key
   std::vector<posetween::quat<double>> rotations;  // node rotation per key (unit)
+  std::vector<double> weights;                    // morph target weight per key (if any)
 };
 
 /// An animated glTF: the mesh stored once in the node's local frame
 /// (`local_positions`, `local_normals`), one node whose translation and
-/// rotation follow `keys` with LINEAR samplers.
+/// rotation follow `keys` with LINEAR samplers; if `displacement` is not
+/// empty, also one morph target (POSITION offsets in the local frame) whose
+/// weight follows keys.weights.
 void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
                            const std::vector<vec3d>& local_positions,
-                           const std::vector<vec3d>& local_normals, const node_keys& keys);
+                           const std::vector<vec3d>& local_normals,
+                           const std::vector<vec3d>& displacement, const node_keys& keys);
 
 }  // namespace tween

@@ -121,9 +121,12 @@ std::pair<long, long> parse_range(const std::string& s, long frames) {
 }
 
 /// The motion from the first pose to the others: for now one segment, from
-/// pose 0 to pose 1. Frame positions are R(t) (p - c) + X(t)(c) + t r, with
-/// r the fit's residual at each vertex, so frame 0 is the start and the last
-/// frame the end exactly even for noisy input.
+/// pose 0 to pose 1. The fit's residual rides with the body: with
+/// d = X^-1(end) - start at each vertex (the end pose pulled back into the
+/// start's frame), frame t is X(t)(p + t d) = R(t)(p - c + t d) + X(t)(c).
+/// Frame 0 is the start and the last frame the end, exactly, even for noisy
+/// input; and an animated glTF reproduces every frame with one morph target
+/// d whose weight is t.
 struct timeline {
   const mesh& start;
   const mesh& end;
@@ -131,17 +134,19 @@ struct timeline {
   posetween::motion kind;
   vec3d pivot;
   std::vector<vec3d> local;     // p - pivot
-  std::vector<vec3d> residual;  // end - X(start)
+  std::vector<vec3d> residual;  // d = X^-1(end) - start, in the start's frame
+  double largest_residual = 0;
 
   timeline(const mesh& s, const mesh& e, const rigidd& x, posetween::motion m, const vec3d& c)
       : start(s), end(e), transform(x), kind(m), pivot(c) {
     local.resize(s.positions.size());
     residual.resize(s.positions.size());
-    const posetween::mat3<double> r = x.rotation.matrix();
+    const posetween::mat3<double> rt = glm::transpose(x.rotation.matrix());
     const vec3d xc = x.apply(c);
     for (std::size_t i = 0; i < local.size(); ++i) {
       local[i] = s.positions[i] - c;
-      residual[i] = e.positions[i] - (r * local[i] + xc);
+      residual[i] = rt * (e.positions[i] - xc) - local[i];
+      largest_residual = std::max(largest_residual, posetween::detail::norm(residual[i]));
     }
   }
 
@@ -166,7 +171,7 @@ struct timeline {
     const posetween::mat3<double> r = x.rotation.matrix();
     const vec3d center = x.apply(pivot);
     pos.resize(local.size());
-    for (std::size_t i = 0; i < local.size(); ++i) pos[i] = r * local[i] + center + residual[i] * t;
+    for (std::size_t i = 0; i < local.size(); ++i) pos[i] = r * (local[i] + residual[i] * t) + center;
     nrm.resize(start.normals.size());
     for (std::size_t i = 0; i < nrm.size(); ++i) nrm[i] = r * start.normals[i];
   }
@@ -326,11 +331,15 @@ int run(const settings& s, nlohmann::json& report, const messages& say) {
     for (long k = range.first; k <= range.second; ++k) {
       const rigidd p = motion.pose(t_of(k));
       keys.times.push_back(double(k) / s.fps);
+      keys.weights.push_back(t_of(k));
       keys.translations.push_back(p.apply(pivot_point));
       keys.rotations.push_back(p.rotation);
     }
+    // A residual below float resolution needs no morph target.
+    const bool morph = motion.largest_residual > 1e-7 * diagonal;
     std::string bytes;
-    encode_gltf_animation(bytes, *out_format == mesh_format::glb, start, motion.local, start.normals, keys);
+    encode_gltf_animation(bytes, *out_format == mesh_format::glb, start, motion.local, start.normals,
+                          morph ? motion.residual : std::vector<vec3d>{}, keys);
     if (interrupted) throw run_error("interrupted");
     outputs.write(0, bytes);
   } else {

@@ -257,6 +257,9 @@ class gltf(cli_case):
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
 
     def test_animated_glb_is_valid_and_matches_obj_frames(self):
+        # A noisy end pose (6 digits, as from a DCC tool): the residual
+        # travels in a morph target, so every key matches the OBJ frame.
+        mf.write_obj(self.end, ROT.apply(self.v) + TRANS, self.faces, uv=self.uv, digits=6)
         n, fps = 13, 30
         self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("anim.glb"), "--fps", fps)
         self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("obj", "f%02d.obj"))
@@ -265,7 +268,7 @@ class gltf(cli_case):
         self.assertEqual(len(doc["nodes"]), 1)
         self.assertEqual(len(doc["meshes"]), 1)
         anim = doc["animations"][0]
-        self.assertEqual({c["target"]["path"] for c in anim["channels"]}, {"translation", "rotation"})
+        self.assertEqual({c["target"]["path"] for c in anim["channels"]}, {"translation", "rotation", "weights"})
         for s in anim["samplers"]:
             self.assertEqual(s["interpolation"], "LINEAR")
         times = mf.accessor(doc, binary, anim["samplers"][0]["input"])
@@ -276,8 +279,13 @@ class gltf(cli_case):
         prim = doc["meshes"][0]["primitives"][0]
         self.assertEqual(prim["mode"], 4)
         local = mf.accessor(doc, binary, prim["attributes"]["POSITION"]).astype(float)
+        self.assertEqual(len(prim["targets"]), 1)
+        disp = mf.accessor(doc, binary, prim["targets"][0]["POSITION"]).astype(float)
+        self.assertGreater(np.abs(disp).max(), 1e-8)
+        weights = mf.accessor(doc, binary, chan["weights"])
+        close(weights, np.arange(n) / (n - 1), 1e-7)
         for k in range(n):
-            world = Rotation.from_quat(ro[k]).apply(local) + tr[k]
+            world = Rotation.from_quat(ro[k]).apply(local + weights[k] * disp) + tr[k]
             obj = mf.read_obj(self.path("obj", "f%02d.obj" % k))[0]
             close(world, obj, 1e-5, "key %d" % k)
             if k:
@@ -285,6 +293,9 @@ class gltf(cli_case):
 
     def test_gltf_text_output_and_static_glb_frames(self):
         self.assert_ok(self.start, self.end, "-n", 4, "-o", self.path("anim.gltf"))
+        # Exact poses: no residual, so no morph target.
+        doc = json.load(open(self.path("anim.gltf")))
+        self.assertNotIn("targets", doc["meshes"][0]["primitives"][0])
         self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("g", "f%d.glb"))
         self.validate(self.path("anim.gltf"), self.path("g", "f0.glb"), self.path("g", "f2.glb"))
         doc, binary = mf.read_glb(self.path("g", "f2.glb"))
