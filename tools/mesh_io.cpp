@@ -234,9 +234,11 @@ mesh read_openmesh(const std::string& path, mesh_format format, std::uint64_t si
   m.request_vertex_status();
   m.request_vertex_normals();
   m.request_vertex_texcoords2D();
+  m.request_halfedge_texcoords2D();
   OpenMesh::IO::Options opt;
   opt += OpenMesh::IO::Options::VertexNormal;
   opt += OpenMesh::IO::Options::VertexTexCoord;
+  opt += OpenMesh::IO::Options::FaceTexCoord;
   if (!OpenMesh::IO::read_mesh(m, path, opt))
     fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
 
@@ -287,14 +289,23 @@ mesh read_openmesh(const std::string& path, mesh_format format, std::uint64_t si
   }
   out.face_sizes.reserve(m.n_faces());
   out.face_indices.reserve(m.n_faces() * 3);
+  const bool corners = opt.face_has_texcoord();
+  bool seams = false;
   for (auto f : m.faces()) {
     std::uint32_t k = 0;
-    for (auto v : m.fv_range(f)) {
-      out.face_indices.push_back(remap[std::size_t(v.idx())]);
+    for (auto h : m.fh_range(f)) {  // the face's corners, in the file's order
+      const std::uint32_t v = remap[std::size_t(m.to_vertex_handle(h).idx())];
+      out.face_indices.push_back(v);
+      if (corners) {
+        const auto& t = m.texcoord2D(h);
+        out.corner_texcoords.emplace_back(t[0], t[1]);
+        seams |= out.texcoords.size() > v && (out.texcoords[v].x != t[0] || out.texcoords[v].y != t[1]);
+      }
       ++k;
     }
     out.face_sizes.push_back(k);
   }
+  if (!seams) out.corner_texcoords.clear();  // per-vertex UVs say it all
 
   const std::uint64_t nv = out.positions.size(), nf = out.face_sizes.size();
   if (promised.vertices && (nv != *promised.vertices || (promised.faces && nf != *promised.faces))) {
@@ -368,13 +379,15 @@ void encode_obj(text& o, const mesh& topo, const std::vector<vec3d>& pos, const 
   for (const auto& p : pos) {
     o.put("v "); o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.put('\n');
   }
-  for (const auto& t : topo.texcoords) {
+  const bool seams = !topo.corner_texcoords.empty();
+  // With UV seams, one 'vt' per face corner; else one per vertex.
+  for (const auto& t : seams ? topo.corner_texcoords : topo.texcoords) {
     o.put("vt "); o.num(t.x); o.put(' '); o.num(t.y); o.put('\n');
   }
   for (const auto& n : nrm) {
     o.put("vn "); o.num(n.x); o.put(' '); o.num(n.y); o.put(' '); o.num(n.z); o.put('\n');
   }
-  const bool vt = !topo.texcoords.empty(), vn = !nrm.empty();
+  const bool vt = !topo.texcoords.empty() || seams, vn = !nrm.empty();
   std::size_t k = 0;
   for (const std::uint32_t size : topo.face_sizes) {
     o.put('f');
@@ -384,7 +397,7 @@ void encode_obj(text& o, const mesh& topo, const std::vector<vec3d>& pos, const 
       o.integer(i);
       if (vt || vn) {
         o.put('/');
-        if (vt) o.integer(i);
+        if (vt) o.integer(seams ? k + 1 : i);
         if (vn) { o.put('/'); o.integer(i); }
       }
     }

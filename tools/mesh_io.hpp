@@ -29,6 +29,10 @@ struct mesh {
   std::vector<vec3d> positions;
   std::vector<vec3d> normals;
   std::vector<glm::dvec2> texcoords;
+  /// Texture coordinates per face corner (one per face_indices entry), when
+  /// the file has UV seams (OBJ 'vt' indices that differ from 'v' indices);
+  /// empty otherwise. OBJ output keeps them; other formats use `texcoords`.
+  std::vector<glm::dvec2> corner_texcoords;
   std::vector<std::uint32_t> face_sizes;
   std::vector<std::uint32_t> face_indices;
   std::vector<std::string> warnings;  // things the reader fixed up, for the user

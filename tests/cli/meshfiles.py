@@ -173,3 +173,32 @@ def write_gltf(path, v, faces, translation=None, rotation=None, scale=None, pare
     }
     with open(path, "w") as f:
         json.dump(doc, f)
+
+
+def write_obj_corner_uv(path, v, faces, corner_uv):
+    """An OBJ whose faces index their own 'vt' per corner (UV seams)."""
+    with open(path, "w") as f:
+        for p in v:
+            f.write("v %s\n" % " ".join("%.17g" % c for c in p))
+        k = 0
+        for face in faces:
+            for _ in face:
+                f.write("vt %r %r\n" % tuple(map(float, corner_uv[k])))
+                k += 1
+        k = 0
+        for face in faces:
+            f.write("f %s\n" % " ".join("%d/%d" % (i + 1, k + j + 1) for j, i in enumerate(face)))
+            k += len(face)
+
+
+def read_obj_corner_uv(path):
+    """The UV of every face corner, in face order."""
+    vt, out = [], []
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if w and w[0] == "vt":
+                vt.append([float(x) for x in w[1:3]])
+            elif w and w[0] == "f":
+                out += [vt[int(c.split("/")[1]) - 1] for c in w[1:]]
+    return np.array(out)

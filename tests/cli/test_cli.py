@@ -142,6 +142,16 @@ class frames(cli_case):
         close(mf.read_obj(self.path("f_0.obj"))[0], self.v, atol=1e-15)
         close(mf.read_obj(self.path("f_4.obj"))[0], noisy, atol=1e-15)
 
+    def test_uv_seams_survive_in_obj(self):
+        # Per-corner UVs (each face its own 'vt'), as DCC tools write seams.
+        corner_uv = np.random.default_rng(3).uniform(0, 1, (sum(len(f) for f in self.faces), 2))
+        mf.write_obj_corner_uv(self.start, self.v, self.faces, corner_uv)
+        mf.write_obj_corner_uv(self.end, ROT.apply(self.v) + TRANS, self.faces, corner_uv)
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("uv", "f%d.obj"))
+        for k in range(3):
+            close(mf.read_obj_corner_uv(self.path("uv", "f%d.obj" % k)), corner_uv, 1e-7)
+        self.assertEqual(mf.read_obj(self.path("uv", "f1.obj"))[3], self.faces)
+
     def test_ply_off_stl_sequences(self):
         self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("p", "f%02d.ply"))
         self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("o", "f%02d.off"))
