@@ -5,6 +5,8 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <map>
+#include <tuple>
 #include <sstream>
 
 #include <glm/mat4x4.hpp>
@@ -192,6 +194,39 @@ struct builder {
   }
 };
 
+/// glTF holds one UV per vertex: where a mesh has UV seams (per-corner UVs
+/// that differ at a shared vertex), each distinct (vertex, UV) pair becomes
+/// a glTF vertex. `source[i]` is the mesh vertex of glTF vertex i.
+struct seam_split {
+  mesh topology;  // faces and per-vertex UVs of the split mesh
+  std::vector<std::uint32_t> source;
+  template <class V> std::vector<V> take(const std::vector<V>& per_vertex) const {
+    std::vector<V> out;
+    if (per_vertex.empty()) return out;
+    out.reserve(source.size());
+    for (const std::uint32_t i : source) out.push_back(per_vertex[i]);
+    return out;
+  }
+};
+
+seam_split split_seams(const mesh& m) {
+  seam_split s;
+  s.topology.face_sizes = m.face_sizes;
+  s.topology.face_indices.reserve(m.face_indices.size());
+  std::map<std::tuple<std::uint32_t, double, double>, std::uint32_t> index;
+  for (std::size_t k = 0; k < m.face_indices.size(); ++k) {
+    const std::uint32_t v = m.face_indices[k];
+    const glm::dvec2 uv = m.corner_texcoords[k];
+    const auto [it, added] = index.emplace(std::make_tuple(v, uv.x, uv.y), std::uint32_t(s.source.size()));
+    if (added) {
+      s.source.push_back(v);
+      s.topology.texcoords.push_back(uv);
+    }
+    s.topology.face_indices.push_back(it->second);
+  }
+  return s;
+}
+
 }  // namespace
 
 mesh read_gltf(const std::string& path) {
@@ -286,7 +321,12 @@ mesh read_gltf(const std::string& path) {
 void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
                        const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
   builder b;
-  b.add_mesh(topology, positions, normals);
+  if (!topology.corner_texcoords.empty()) {
+    const seam_split split = split_seams(topology);
+    b.add_mesh(split.topology, split.take(positions), split.take(normals));
+  } else {
+    b.add_mesh(topology, positions, normals);
+  }
   tinygltf::Node node;
   node.name = "posetween";
   node.mesh = 0;
@@ -296,9 +336,16 @@ void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
 
 void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
                            const std::vector<vec3d>& local_positions, const std::vector<vec3d>& local_normals,
-                           const std::vector<vec3d>& displacement, const node_keys& keys) {
+                           const std::vector<vec3d>& displacement_in, const node_keys& keys) {
   builder b;
-  b.add_mesh(topology, local_positions, local_normals);
+  std::vector<vec3d> displacement = displacement_in;
+  if (!topology.corner_texcoords.empty()) {
+    const seam_split split = split_seams(topology);
+    b.add_mesh(split.topology, split.take(local_positions), split.take(local_normals));
+    displacement = split.take(displacement_in);
+  } else {
+    b.add_mesh(topology, local_positions, local_normals);
+  }
   const bool morph = !displacement.empty();
   if (morph) {
     std::vector<float> d;

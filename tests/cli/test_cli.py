@@ -151,6 +151,26 @@ class frames(cli_case):
         for k in range(3):
             close(mf.read_obj_corner_uv(self.path("uv", "f%d.obj" % k)), corner_uv, 1e-7)
         self.assertEqual(mf.read_obj(self.path("uv", "f1.obj"))[3], self.faces)
+        # glTF holds one UV per vertex: seams split vertices, UVs and positions stay right.
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("uv.glb"))
+        if VALIDATE:
+            p = subprocess.run(["node", VALIDATE, self.path("uv.glb")], capture_output=True, text=True)
+            self.assertEqual(p.returncode, 0, p.stdout)
+        doc, binary = mf.read_glb(self.path("uv.glb"))
+        prim = doc["meshes"][0]["primitives"][0]
+        uv = mf.accessor(doc, binary, prim["attributes"]["TEXCOORD_0"])
+        local = mf.accessor(doc, binary, prim["attributes"]["POSITION"]).astype(float)
+        idx = mf.accessor(doc, binary, prim["indices"]).reshape(-1, 3)
+        want_uv, want_pos, k = [], [], 0
+        for face in self.faces:
+            corners = list(range(k, k + len(face)))
+            for j in range(1, len(face) - 1):  # fan triangulation
+                for c in (corners[0], corners[j], corners[j + 1]):
+                    want_uv.append(corner_uv[c])
+                    want_pos.append(self.v[face[c - k]] - self.v.mean(axis=0))
+            k += len(face)
+        close(uv[idx.ravel()], np.array(want_uv), 1e-7)
+        close(local[idx.ravel()], np.array(want_pos), 1e-6)
 
     def test_ply_off_stl_sequences(self):
         self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("p", "f%02d.ply"))
