@@ -128,14 +128,16 @@ template <class W> struct moments {
 /// The points are visited in groups of `lanes`, each point of a group
 /// adding into its own set of sums: floating-point sums in one chain cannot
 /// be reordered (so neither pipelined nor vectorised); independent chains
-/// can. Summing 4 partial sums at the end changes rounding, not accuracy.
+/// can. Summing the partial sums at the end changes rounding, not accuracy.
+/// Below `lanes_from` points, one set of moment sums (kept in registers) is
+/// faster.
 constexpr std::size_t lanes = 4;
+constexpr std::size_t lanes_from = 32;
 
 /// One pass over the points: the moments about (oa, ob), in W.
-template <class W, bool weighted, class T>
+template <class W, bool weighted, std::size_t L, class T>
 moments<W> accumulate(const point_view<T>& from, const point_view<T>& to, const T* weights,
                       const vec3<W>& oa, const vec3<W>& ob) {
-  constexpr std::size_t L = lanes;
   W sw[L] = {}, sa[3][L] = {}, sb[3][L] = {}, aa[6][L] = {}, ab[9][L] = {}, bb[L] = {};
   bool bad = false;
   const std::size_t n = from.count;
@@ -180,10 +182,9 @@ moments<W> accumulate(const point_view<T>& from, const point_view<T>& to, const 
 
 /// Second pass: sum of w |s R (a - ca) - (b - cb)|^2 and the largest
 /// squared distance (over points of non-zero weight).
-template <class W, bool weighted, class T>
+template <class W, bool weighted, std::size_t L, class T>
 void residuals(const point_view<T>& from, const point_view<T>& to, const T* weights,
                const mat3<W>& sr, const vec3<W>& ca, const vec3<W>& cb, W& sum, W& max2) {
-  constexpr std::size_t L = lanes;
   W se[L] = {}, mx[L] = {};
   const W r00 = sr[0][0], r01 = sr[1][0], r02 = sr[2][0];  // r_ij: row i, column j
   const W r10 = sr[0][1], r11 = sr[1][1], r12 = sr[2][1];
@@ -258,9 +259,13 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   // coordinates far from the origin; Welford updates would cost a division
   // per point).
   const vec3<W> oa = detail::cast<W>(from[0]), ob = detail::cast<W>(to[0]);
+  const bool many = n >= detail::lanes_from;
+  const T* w = options.weights;
   const detail::moments<W> mo =
-      options.weights ? detail::accumulate<W, true>(from, to, options.weights, oa, ob)
-                      : detail::accumulate<W, false>(from, to, options.weights, oa, ob);
+      w ? (many ? detail::accumulate<W, true, detail::lanes>(from, to, w, oa, ob)
+                : detail::accumulate<W, true, 1>(from, to, w, oa, ob))
+        : (many ? detail::accumulate<W, false, detail::lanes>(from, to, w, oa, ob)
+                : detail::accumulate<W, false, 1>(from, to, w, oa, ob));
   W check = mo.sw + mo.bb;
   for (int k = 0; k < 3; ++k) check += mo.sa[k] + mo.sb[k];
   for (int k = 0; k < 6; ++k) check += mo.aa[k];
@@ -369,10 +374,10 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
     // Pass 2: residuals about the centroids, s R (a - ca) - (b - cb).
     const mat3<W> sr = r * s;
     W se = 0, emax = 0;
-    if (options.weights)
-      detail::residuals<W, true>(from, to, options.weights, sr, ca, cb, se, emax);
+    if (w)
+      detail::residuals<W, true, detail::lanes>(from, to, w, sr, ca, cb, se, emax);
     else
-      detail::residuals<W, false>(from, to, options.weights, sr, ca, cb, se, emax);
+      detail::residuals<W, false, detail::lanes>(from, to, w, sr, ca, cb, se, emax);
     out.rms = T(std::sqrt(se / sw));
     out.max_error = T(std::sqrt(emax));
   } else {

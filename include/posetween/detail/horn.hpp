@@ -144,35 +144,33 @@ template <class T> horn_top_result<T> horn_top(const cross_covariance<T>& s, T u
 
   // adj(N - l I) = prod(gaps) v v^T: symmetric, every column a multiple of
   // v, and its diagonal prod(gaps) v_c^2 names the largest column (the c
-  // with the largest |v_c|), so only 4 + 3 of its 16 cofactors are needed.
-  // cofactor(r, c) = (-1)^(r+c) det(m without row c and column r).
+  // with the largest |v_c|). The cofactors from the 2x2 minors of rows 0-1
+  // and rows 2-3 (Laplace expansion; Eberly, "The Laplace Expansion
+  // Theorem: Computing the Determinants and Inverses of Matrices").
   std::array<std::array<T, 4>, 4> m = n;
   for (int i = 0; i < 4; ++i) m[i][i] -= l;
-  const auto cofactor = [&m](int r, int c) {
-    int rows[3], cols[3];
-    for (int k = 0, i = 0, j = 0; k < 4; ++k) {
-      if (k != c) rows[i++] = k;
-      if (k != r) cols[j++] = k;
-    }
-    const auto e = [&](int i, int j) { return m[rows[i]][cols[j]]; };
-    const T d = e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1)) -
-                e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0)) +
-                e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0));
-    return (r + c) % 2 ? -d : d;
-  };
+  const T a0 = m[0][0] * m[1][1] - m[0][1] * m[1][0], a1 = m[0][0] * m[1][2] - m[0][2] * m[1][0];
+  const T a2 = m[0][0] * m[1][3] - m[0][3] * m[1][0], a3 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
+  const T a4 = m[0][1] * m[1][3] - m[0][3] * m[1][1], a5 = m[0][2] * m[1][3] - m[0][3] * m[1][2];
+  const T b0 = m[2][0] * m[3][1] - m[2][1] * m[3][0], b1 = m[2][0] * m[3][2] - m[2][2] * m[3][0];
+  const T b2 = m[2][0] * m[3][3] - m[2][3] * m[3][0], b3 = m[2][1] * m[3][2] - m[2][2] * m[3][1];
+  const T b4 = m[2][1] * m[3][3] - m[2][3] * m[3][1], b5 = m[2][2] * m[3][3] - m[2][3] * m[3][2];
+  const T adj[4][4] = {
+      {m[1][1] * b5 - m[1][2] * b4 + m[1][3] * b3, -m[0][1] * b5 + m[0][2] * b4 - m[0][3] * b3,
+       m[3][1] * a5 - m[3][2] * a4 + m[3][3] * a3, -m[2][1] * a5 + m[2][2] * a4 - m[2][3] * a3},
+      {-m[1][0] * b5 + m[1][2] * b2 - m[1][3] * b1, m[0][0] * b5 - m[0][2] * b2 + m[0][3] * b1,
+       -m[3][0] * a5 + m[3][2] * a2 - m[3][3] * a1, m[2][0] * a5 - m[2][2] * a2 + m[2][3] * a1},
+      {m[1][0] * b4 - m[1][1] * b2 + m[1][3] * b0, -m[0][0] * b4 + m[0][1] * b2 - m[0][3] * b0,
+       m[3][0] * a4 - m[3][1] * a2 + m[3][3] * a0, -m[2][0] * a4 + m[2][1] * a2 - m[2][3] * a0},
+      {-m[1][0] * b3 + m[1][1] * b1 - m[1][2] * b0, m[0][0] * b3 - m[0][1] * b1 + m[0][2] * b0,
+       -m[3][0] * a3 + m[3][1] * a1 - m[3][2] * a0, m[2][0] * a3 - m[2][1] * a1 + m[2][2] * a0}};
   int best = 0;
-  T diag = cofactor(0, 0);
-  for (int c = 1; c < 4; ++c) {
-    const T d = cofactor(c, c);
-    if (std::abs(d) > std::abs(diag)) {
-      diag = d;
-      best = c;
-    }
-  }
+  for (int c = 1; c < 4; ++c)
+    if (std::abs(adj[c][c]) > std::abs(adj[best][best])) best = c;
   std::array<T, 4> column{};
   T best2 = 0;
   for (int r = 0; r < 4; ++r) {
-    column[r] = r == best ? diag : cofactor(r, best);
+    column[r] = adj[r][best];
     best2 += column[r] * column[r];
   }
   // The largest column is at least half the product of the three gaps; below
