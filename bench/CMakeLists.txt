@@ -8,3 +8,8 @@ target_link_libraries(fit_bench PRIVATE posetween::posetween posetween_warnings
 target_compile_options(fit_bench PRIVATE -O3 -march=x86-64-v2
   # GCC 12 warns inside Eigen's float umeyama (a known false array-bounds).
   -Wno-array-bounds)
+
+# The worst-case accuracy figures (not a timing): run by hand.
+add_executable(accuracy_report accuracy_report.cpp)
+target_include_directories(accuracy_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(accuracy_report PRIVATE posetween::posetween posetween_warnings Eigen3::Eigen)
