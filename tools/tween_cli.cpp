@@ -67,12 +67,17 @@ struct settings {
   unsigned threads = 0;
 };
 
+/// Human messages on stderr; warnings are also kept for the JSON report.
 struct messages {
   bool quiet = false;
+  std::vector<std::string> warnings;
   void info(const std::string& s) const {
     if (!quiet) std::cerr << "tween_cli: " << s << '\n';
   }
-  void warn(const std::string& s) const { std::cerr << "tween_cli: warning: " << s << '\n'; }
+  void warn(const std::string& s) {
+    std::cerr << "tween_cli: warning: " << s << '\n';
+    warnings.push_back(s);
+  }
 };
 
 std::string fmt(double v, int digits = 6) {
@@ -231,7 +236,7 @@ class progress {
   bool shown_ = false;
 };
 
-int run(const settings& s, nlohmann::json& report, const messages& say) {
+int run(const settings& s, nlohmann::json& report, messages& say) {
   // --- arguments that CLI11 cannot check alone
   if (s.inputs.size() > 2)
     throw usage_error("got " + std::to_string(s.inputs.size()) +
@@ -290,8 +295,12 @@ int run(const settings& s, nlohmann::json& report, const messages& say) {
                     " of the bounding-box diagonal " + fmt(diagonal) +
                     "); the poses are different shapes or list their vertices in different orders (--tolerance to relax)");
   if (fit.status == posetween::fit_status::degenerate)
-    say.warn(std::string("the mesh is ") + (fit.rank == 0 ? "a single point" : "collinear") +
-             ": its roll about itself is undetermined; using the smallest rotation that fits");
+    say.warn(fit.rank == 0 ? std::string("all vertices of the mesh coincide: its rotation is undetermined; "
+                                         "moving it without turning")
+                           : fit.rank == 1 ? std::string("the mesh is collinear: its roll about itself is "
+                                                         "undetermined; using the smallest rotation that fits")
+                                           : std::string("the end pose collapses to a point: its rotation is "
+                                                         "undetermined"));
 
   if (pivot_centroid) {
     vec3d sum(0);
@@ -458,7 +467,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const messages say{s.quiet};
+  messages say;
+  say.quiet = s.quiet;
   nlohmann::json report;
   int code = 0;
   std::string error;
@@ -474,6 +484,7 @@ int main(int argc, char** argv) {
     code = 1;
   }
   if (s.json) {
+    report["warnings"] = say.warnings;
     if (code != 0) {
       report["status"] = "error";
       report["error"] = error;

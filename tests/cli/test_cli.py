@@ -351,6 +351,7 @@ class report_and_usage(cli_case):
         out, err = self.assert_ok(self.start, self.end, "-n", 7, "-o", self.path("j", "f%d.obj"), "--json")
         rep = json.loads(out)
         self.assertEqual(rep["status"], "ok")
+        self.assertEqual(rep["warnings"], [])
         self.assertEqual(rep["frames"], 7)
         self.assertEqual(len(rep["outputs"]), 7)
         self.assertTrue(all(os.path.exists(p) for p in rep["outputs"]))
@@ -468,7 +469,10 @@ class bad_input(cli_case):
         out, err = self.assert_ok(self.path("l0.obj"), self.path("l1.obj"), "-n", 3, "-o", self.path("l", "f%d.obj"), "--json")
         self.assertIn("warning", err)
         self.assertIn("collinear", err)
-        self.assertEqual(json.loads(out)["status"], "degenerate")
+        rep = json.loads(out)
+        self.assertEqual(rep["status"], "degenerate")
+        self.assertEqual(len(rep["warnings"]), 1)
+        self.assertIn("collinear", rep["warnings"][0])
         close(mf.read_obj(self.path("l", "f2.obj"))[0], ROT.apply(line) + TRANS, atol=1e-6)
 
     def test_write_failures_leave_nothing(self):
