@@ -294,6 +294,9 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
                     " exceeds the tolerance " + fmt(tolerance) + " (" + fmt(s.tolerance) +
                     " of the bounding-box diagonal " + fmt(diagonal) +
                     "); the poses are different shapes or list their vertices in different orders (--tolerance to relax)");
+  if (fit.status == posetween::fit_status::ok && fit.uniqueness < 1e-6)
+    say.warn("the rotation is barely determined (uniqueness " + fmt(fit.uniqueness, 2) +
+             "): the mesh is nearly collinear, so noise in the poses moves its roll about itself");
   if (fit.status == posetween::fit_status::degenerate)
     say.warn(fit.rank == 0 ? std::string("all vertices of the mesh coincide: its rotation is undetermined; "
                                          "moving it without turning")

@@ -475,6 +475,17 @@ class bad_input(cli_case):
         self.assertIn("collinear", rep["warnings"][0])
         close(mf.read_obj(self.path("l", "f2.obj"))[0], ROT.apply(line) + TRANS, atol=1e-6)
 
+    def test_nearly_collinear_mesh_warns(self):
+        x = np.linspace(0, 1, 20)
+        v = np.stack([x, 1e-5 * np.sin(7 * x), 1e-5 * np.cos(5 * x)], axis=1)
+        mf.write_obj(self.path("n0.obj"), v, [])
+        mf.write_obj(self.path("n1.obj"), ROT.apply(v) + TRANS, [])
+        out, err = self.assert_ok(self.path("n0.obj"), self.path("n1.obj"), "-n", 2, "-o", self.path("n", "f%d.obj"), "--json")
+        rep = json.loads(out)
+        self.assertEqual(rep["status"], "ok")
+        self.assertLess(rep["uniqueness"], 1e-6)
+        self.assertIn("barely determined", err)
+
     def test_write_failures_leave_nothing(self):
         # A file where a directory should be.
         open(self.path("plain"), "w").close()
