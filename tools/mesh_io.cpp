@@ -242,48 +242,54 @@ mesh read_openmesh(const std::string& path, mesh_format format, std::uint64_t si
   if (!OpenMesh::IO::read_mesh(m, path, opt))
     fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
 
-  // Vertices OpenMesh duplicated for faces it could not add are appended
-  // after the file's own; map each back to the original at its position.
-  std::size_t originals = m.n_vertices();
-  for (auto v : m.vertices())
-    if (m.status(v).fixed_nonmanifold()) {
-      originals = std::min<std::size_t>(originals, std::size_t(v.idx()));
-    }
+  // Vertices OpenMesh duplicated for faces it could not add carry the
+  // fixed_nonmanifold status; they are appended when the face is read, so
+  // in an OBJ that interleaves vertices and faces they sit between the
+  // file's own. Keep the file's vertices in order and map each duplicate
+  // back to the file vertex at its position.
   std::vector<std::uint32_t> remap(m.n_vertices());
-  for (std::size_t i = 0; i < remap.size(); ++i) remap[i] = std::uint32_t(i);
-  mesh out;
-  if (originals < m.n_vertices()) {
-    std::map<std::array<double, 3>, std::uint32_t> at;
-    for (std::size_t i = 0; i < originals; ++i) {
-      const auto& p = m.point(om_mesh::VertexHandle(int(i)));
-      at.emplace(std::array<double, 3>{p[0], p[1], p[2]}, std::uint32_t(i));
+  std::vector<om_mesh::VertexHandle> kept;
+  kept.reserve(m.n_vertices());
+  std::vector<std::size_t> duplicates;
+  std::map<std::array<double, 3>, std::uint32_t> at;
+  for (auto v : m.vertices()) {
+    if (m.status(v).fixed_nonmanifold()) {
+      duplicates.push_back(std::size_t(v.idx()));
+      continue;
     }
-    for (std::size_t i = originals; i < m.n_vertices(); ++i) {
-      const auto& p = m.point(om_mesh::VertexHandle(int(i)));
-      const auto it = at.find({p[0], p[1], p[2]});
-      if (it == at.end()) fail(path, "OpenMesh duplicated a vertex it could not map back");
-      remap[i] = it->second;
-    }
-    out.warnings.push_back(std::to_string(m.n_vertices() - originals) +
-                           " vertices of non-manifold or inconsistently oriented faces were merged back");
+    const auto& p = m.point(v);
+    remap[std::size_t(v.idx())] = std::uint32_t(kept.size());
+    at.emplace(std::array<double, 3>{p[0], p[1], p[2]}, std::uint32_t(kept.size()));
+    kept.push_back(v);
   }
+  mesh out;
+  for (const std::size_t i : duplicates) {
+    const auto& p = m.point(om_mesh::VertexHandle(int(i)));
+    const auto it = at.find({p[0], p[1], p[2]});
+    if (it == at.end()) fail(path, "OpenMesh duplicated a vertex it could not map back");
+    remap[i] = it->second;
+  }
+  if (!duplicates.empty())
+    out.warnings.push_back(std::to_string(duplicates.size()) +
+                           " vertices of non-manifold or inconsistently oriented faces were merged back");
 
+  const std::size_t originals = kept.size();
   out.positions.resize(originals);
   for (std::size_t i = 0; i < originals; ++i) {
-    const auto& p = m.point(om_mesh::VertexHandle(int(i)));
+    const auto& p = m.point(kept[i]);
     out.positions[i] = vec3d(p[0], p[1], p[2]);
   }
   if (opt.vertex_has_normal()) {
     out.normals.resize(originals);
     for (std::size_t i = 0; i < originals; ++i) {
-      const auto& n = m.normal(om_mesh::VertexHandle(int(i)));
+      const auto& n = m.normal(kept[i]);
       out.normals[i] = vec3d(n[0], n[1], n[2]);
     }
   }
   if (opt.vertex_has_texcoord()) {
     out.texcoords.resize(originals);
     for (std::size_t i = 0; i < originals; ++i) {
-      const auto& t = m.texcoord2D(om_mesh::VertexHandle(int(i)));
+      const auto& t = m.texcoord2D(kept[i]);
       out.texcoords[i] = glm::dvec2(t[0], t[1]);
     }
   }

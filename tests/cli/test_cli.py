@@ -142,6 +142,25 @@ class frames(cli_case):
         close(mf.read_obj(self.path("f_0.obj"))[0], self.v, atol=1e-15)
         close(mf.read_obj(self.path("f_4.obj"))[0], noisy, atol=1e-15)
 
+    def test_non_manifold_interleaved_obj_keeps_its_vertices(self):
+        # Four triangles on one edge (non-manifold), vertices and faces
+        # interleaved as multi-object exports write them: OpenMesh duplicates
+        # vertices mid-file; the frames must still list the file's own.
+        text = ("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nf 1 2 3\nf 1 2 4\n"
+                "v 0 0 1\nv 0 0 -1\nv 5 5 5\nf 1 2 5\nf 1 2 6\nf 7 1 2\n")
+        with open(self.start, "w") as f:
+            f.write(text)
+        v = mf.read_obj(self.start)[0]
+        faces = [[0, 1, 2], [0, 1, 3], [0, 1, 4], [0, 1, 5], [6, 0, 1]]
+        mf.write_obj(self.end, ROT.apply(v) + TRANS, faces)
+        _, err = self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("nm", "f%d.obj"))
+        self.assertIn("merged back", err)
+        for k in range(3):
+            got, _, _, got_faces = mf.read_obj(self.path("nm", "f%d.obj" % k))
+            self.assertEqual(got_faces, faces)
+            self.assertEqual(len(got), 7)
+        close(mf.read_obj(self.path("nm", "f0.obj"))[0], v, 1e-7)
+
     def test_uv_seams_survive_in_obj(self):
         # Per-corner UVs (each face its own 'vt'), as DCC tools write seams.
         corner_uv = np.random.default_rng(3).uniform(0, 1, (sum(len(f) for f in self.faces), 2))
