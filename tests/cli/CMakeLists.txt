@@ -1,7 +1,10 @@
 # tween_cli end to end (tests/cli/test_cli.py): Debian's Python, with numpy
 # and scipy as independent references, and Node for the Khronos validator.
 set(POSETWEEN_TEST_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy and scipy for the CLI tests")
-find_program(POSETWEEN_NODE node REQUIRED)
+find_program(POSETWEEN_NODE node)
+if(NOT POSETWEEN_NODE)
+  message(FATAL_ERROR "posetween: the CLI tests need Node.js for the glTF validator (scripts/install-deps.sh)")
+endif()
 foreach(group frames gltf report_and_usage bad_input)
   add_test(NAME cli.${group}
            COMMAND ${POSETWEEN_TEST_PYTHON} -W ignore::ResourceWarning -m unittest -v test_cli.${group}
