@@ -27,6 +27,14 @@ endforeach()
 add_library(posetween_headers_self_contained OBJECT ${_pt_header_sources})
 target_link_libraries(posetween_headers_self_contained PRIVATE posetween::posetween posetween_warnings)
 
+# Users who build with strict warnings get none from the headers.
+add_executable(strict_warnings strict_warnings.cpp)
+target_link_libraries(strict_warnings PRIVATE posetween::posetween posetween_warnings)
+target_compile_options(strict_warnings PRIVATE -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion
+                       -Wold-style-cast -Wcast-qual -Wnon-virtual-dtor)
+add_test(NAME headers.strict_warnings COMMAND strict_warnings)
+set_tests_properties(headers.strict_warnings PROPERTIES LABELS unit)
+
 # A consumer of the installed package (find_package) and one of the source
 # tree (add_subdirectory), each configured, built and run.
 foreach(mode find_package add_subdirectory)

@@ -288,8 +288,9 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   caa[1][2] = caa[2][1] = mo.aa[4] / sw - ma.y * ma.z;
   caa[2][2] = mo.aa[5] / sw - ma.z * ma.z;
   detail::cross_covariance<W> cab{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) cab[i][j] = mo.ab[3 * i + j] / sw - ma[i] * mb[j];
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      cab[i][j] = mo.ab[3 * i + j] / sw - ma[glm::length_t(i)] * mb[glm::length_t(j)];
   const W ra2 = std::max(W(0), caa[0][0] + caa[1][1] + caa[2][2]);
   const W rb2 = std::max(W(0), mo.bb / sw - detail::dot(mb, mb));
   const W ra = std::sqrt(ra2), rb = std::sqrt(rb2);
@@ -318,7 +319,7 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
     } else {
       const auto e = detail::sym_eigen<W, 3>(caa);
       line = e.vectors[0];
-      for (int k = 0; k < 3; ++k) rank += std::sqrt(std::max(W(0), e.values[k])) > floor ? 1 : 0;
+      for (std::size_t k = 0; k < 3; ++k) rank += std::sqrt(std::max(W(0), e.values[k])) > floor ? 1 : 0;
       rank = std::max(rank, 1);
     }
   }
@@ -358,8 +359,8 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   W s = 1;
   if (options.with_scale && ra > W(0)) {
     W tr = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) tr += r[i][j] * cab[i][j];  // R_ji C_ij
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) tr += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];  // R_ji C_ij
     s = tr / ra2;
   }
   const vec3<W> t = cb - r * ca * s;
@@ -383,8 +384,8 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   } else {
     // |sR a - b|^2 summed = s^2 ra^2 + rb^2 - 2 s trace(R^T C_ba), per weight.
     W tr = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) tr += r[i][j] * cab[i][j];
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) tr += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];
     out.rms = T(std::sqrt(std::max(W(0), s * s * ra2 + rb2 - W(2) * s * tr)));
   }
   return out;

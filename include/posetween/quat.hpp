@@ -163,8 +163,8 @@ template <class T> quat<T> quat<T>::from_matrix(const mat3<T>& m) {
   // Maximise trace(R^T m): Horn's matrix of S = m^T, and S[i][j] = m_ji is
   // GLM's m[i][j] (column i, row j).
   detail::cross_covariance<W> s{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s[i][j] = W(m[i][j]);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) s[i][j] = W(m[glm::length_t(i)][glm::length_t(j)]);
   W f2 = 0;
   for (const auto& row : s)
     for (const W v : row) f2 += v * v;

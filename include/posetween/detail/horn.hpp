@@ -64,11 +64,11 @@ std::array<T, 4> polish(const std::array<std::array<T, 4>, 4>& n, const std::arr
   // Columns of L(v), (w, x, y, z) order: v * 1, v * i, v * j, v * k.
   const T l[4][4] = {{w, -x, -y, -z}, {x, w, -z, y}, {y, z, w, -x}, {z, -y, x, w}};  // l[row][col]
   T nl[4][4];
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) nl[r][c] = n[r][0] * l[0][c] + n[r][1] * l[1][c] + n[r][2] * l[2][c] + n[r][3] * l[3][c];
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t c = 0; c < 4; ++c) nl[r][c] = n[r][0] * l[0][c] + n[r][1] * l[1][c] + n[r][2] * l[2][c] + n[r][3] * l[3][c];
   T m[4][4];  // L^T N L
-  for (int r = 0; r < 4; ++r)
-    for (int c = r; c < 4; ++c)
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t c = r; c < 4; ++c)
       m[r][c] = m[c][r] = l[0][r] * nl[0][c] + l[1][r] * nl[1][c] + l[2][r] * nl[2][c] + l[3][r] * nl[3][c];
   const T l1 = m[0][0];  // the Rayleigh quotient: exact to eps + O(|v error|^2)
   rayleigh = l1;
@@ -87,7 +87,7 @@ std::array<T, 4> polish(const std::array<std::array<T, 4>, 4>& n, const std::arr
   // v' = L(v) (1, c0, c1, c2), normalised.
   std::array<T, 4> out;
   T n2 = 0;
-  for (int r = 0; r < 4; ++r) {
+  for (std::size_t r = 0; r < 4; ++r) {
     out[r] = l[r][0] + l[r][1] * c0 + l[r][2] * c1 + l[r][3] * c2;
     n2 += out[r] * out[r];
   }
@@ -148,7 +148,7 @@ template <class T> horn_top_result<T> horn_top(const cross_covariance<T>& s, T u
   // and rows 2-3 (Laplace expansion; Eberly, "The Laplace Expansion
   // Theorem: Computing the Determinants and Inverses of Matrices").
   std::array<std::array<T, 4>, 4> m = n;
-  for (int i = 0; i < 4; ++i) m[i][i] -= l;
+  for (std::size_t i = 0; i < 4; ++i) m[i][i] -= l;
   const T a0 = m[0][0] * m[1][1] - m[0][1] * m[1][0], a1 = m[0][0] * m[1][2] - m[0][2] * m[1][0];
   const T a2 = m[0][0] * m[1][3] - m[0][3] * m[1][0], a3 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
   const T a4 = m[0][1] * m[1][3] - m[0][3] * m[1][1], a5 = m[0][2] * m[1][3] - m[0][3] * m[1][2];
@@ -164,12 +164,12 @@ template <class T> horn_top_result<T> horn_top(const cross_covariance<T>& s, T u
        m[3][0] * a4 - m[3][1] * a2 + m[3][3] * a0, -m[2][0] * a4 + m[2][1] * a2 - m[2][3] * a0},
       {-m[1][0] * b3 + m[1][1] * b1 - m[1][2] * b0, m[0][0] * b3 - m[0][1] * b1 + m[0][2] * b0,
        -m[3][0] * a3 + m[3][1] * a1 - m[3][2] * a0, m[2][0] * a3 - m[2][1] * a1 + m[2][2] * a0}};
-  int best = 0;
-  for (int c = 1; c < 4; ++c)
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < 4; ++c)
     if (std::abs(adj[c][c]) > std::abs(adj[best][best])) best = c;
   std::array<T, 4> column{};
   T best2 = 0;
-  for (int r = 0; r < 4; ++r) {
+  for (std::size_t r = 0; r < 4; ++r) {
     column[r] = adj[r][best];
     best2 += column[r] * column[r];
   }
