@@ -505,6 +505,29 @@ class bad_input(cli_case):
         self.assertLess(rep["uniqueness"], 1e-6)
         self.assertIn("barely determined", err)
 
+    def test_interrupt_leaves_nothing(self):
+        # Ctrl-C while frames are being written: exit 1, every temporary file
+        # and the created directory removed. The signal is sent once the first
+        # temporary frame exists, long before 2000 frames of 20k vertices end.
+        import signal
+        import time
+        v, uv, faces = torus(200, 100)
+        mf.write_obj(self.start, v, faces, uv=uv)
+        mf.write_obj(self.end, ROT.apply(v) + TRANS, faces, uv=uv)
+        before = self.files_under()
+        out_dir = self.path("intr")
+        p = subprocess.Popen([CLI, self.start, self.end, "-n", "2000", "-o", os.path.join(out_dir, "f%04d.obj"),
+                              "--threads", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 60
+        while time.time() < deadline and not (os.path.isdir(out_dir) and os.listdir(out_dir)):
+            time.sleep(0.005)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 1, err)
+        self.assertIn("interrupted", err)
+        self.assertFalse(os.path.exists(out_dir))
+        self.assertEqual(self.files_under(), before)
+
     def test_write_failures_leave_nothing(self):
         # A file where a directory should be.
         open(self.path("plain"), "w").close()
