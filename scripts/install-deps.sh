@@ -36,6 +36,6 @@ export DEBIAN_FRONTEND=noninteractive
 
 # The Khronos glTF-Validator, pinned in tests/gltf/package.json.
 if [ -f tests/gltf/package.json ]; then
-  (cd tests/gltf && npm ci --no-audit --no-fund --silent)
+  (cd tests/gltf && npm ci --no-audit --no-fund --loglevel=error)
 fi
 echo "install-deps.sh: dependencies installed"
