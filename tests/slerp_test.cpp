@@ -160,3 +160,14 @@ TEMPLATE_TEST_CASE("angle_between: treats q and -q as the same rotation", "[sler
     else CHECK(std::abs(double(angle_between(a, -b) - angle_between(a, b))) <= tol<T>(1e-15, 1e-6));
   }
 }
+
+TEST_CASE("slerp: t takes a plain literal for float quaternions", "[slerp]") {
+  // T is deduced from the quaternions only: slerp(qf, qf, 0.5) compiles.
+  const quatf a = quatf::identity(), b = quatf::from_axis_angle({0, 0, 1}, 1.0f);
+  CHECK(std::abs(slerp(a, b, 0.5).angle() - 0.5f) <= 1e-6f);
+  CHECK(std::abs(nlerp(a, b, 1).angle() - 1.0f) <= 1e-6f);
+  CHECK(std::abs(pow(b, 2).angle() - 2.0f) <= 2e-6f);
+  const rigidf x{b, {1, 2, 3}};
+  CHECK(std::abs(interpolate(rigidf::identity(), x, 0.5).rotation.angle() - 0.5f) <= 1e-6f);
+  CHECK(std::abs(pow(x, 0.5).rotation.angle() - 0.5f) <= 1e-6f);
+}

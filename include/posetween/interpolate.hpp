@@ -34,7 +34,7 @@ enum class motion {
 /// extrapolates the same motion.
 /// Precondition: unit rotations.
 template <class T>
-rigid<T> interpolate(const rigid<T>& a, const rigid<T>& b, T t,
+rigid<T> interpolate(const rigid<T>& a, const rigid<T>& b, detail::scalar_of<T> t,
                      motion m = motion::decoupled, const vec3<T>& pivot = vec3<T>(0)) {
   if (t == T(0)) return a;
   if (t == T(1)) return {dot(a.rotation, b.rotation) < T(0) ? -b.rotation : b.rotation,

@@ -139,7 +139,7 @@ template <class T> vec3<T> log(const quat<T>& q) {
 
 /// The rotation by `t` times q's angle about q's axis (q to the power t along
 /// the shorter arc): pow(q, 0) is the identity, pow(q, 1) is q's rotation.
-template <class T> quat<T> pow(const quat<T>& q, T t) { return exp(log(q) * t); }
+template <class T> quat<T> pow(const quat<T>& q, detail::scalar_of<T> t) { return exp(log(q) * t); }
 
 // ---------------------------------------------------------------------------
 

@@ -125,7 +125,7 @@ template <class T> twist<T> log(const rigid<T>& x) {
 
 /// The motion x scaled along its screw: exp(t log x). pow(x, 0) is the
 /// identity and pow(x, 1) is x (to rounding); pow(x, 1/2) applied twice is x.
-template <class T> rigid<T> pow(const rigid<T>& x, T t) {
+template <class T> rigid<T> pow(const rigid<T>& x, detail::scalar_of<T> t) {
   const twist<T> xi = log(x);
   return exp(twist<T>{xi.omega * t, xi.v * t});
 }

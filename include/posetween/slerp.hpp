@@ -56,7 +56,7 @@ template <class T> T angle_between(const quat<T>& a, const quat<T>& b) {
 /// written with sinc so that no threshold switches to lerp and nothing
 /// divides by zero for equal or nearly equal inputs; computed in double for
 /// float input; result renormalised (|q| - 1 within an ulp or two).
-template <class T> quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) {
+template <class T> quat<T> slerp(const quat<T>& a, const quat<T>& b, detail::scalar_of<T> t) {
   POSETWEEN_ASSERT(detail::is_unit(a) && detail::is_unit(b), "slerp: non-unit quaternion");
   using W = detail::wide<T>;
   if (t == T(0)) return a;
@@ -77,7 +77,7 @@ template <class T> quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) {
 /// slerp but not at constant speed (the error in angle peaks at t = 1/2 and
 /// grows with the cube of the total angle). Exactly a at t = 0.
 /// Precondition: a and b unit and not exactly opposite rotations at t = 1/2.
-template <class T> quat<T> nlerp(const quat<T>& a, const quat<T>& b, T t) {
+template <class T> quat<T> nlerp(const quat<T>& a, const quat<T>& b, detail::scalar_of<T> t) {
   if (t == T(0)) return a;
   const quat<T> bb = dot(a, b) < T(0) ? -b : b;
   const T u = T(1) - t;

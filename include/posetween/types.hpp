@@ -41,6 +41,11 @@ template <class T> using wide = std::conditional_t<std::is_same<T, float>::value
 
 template <class T> constexpr T eps() { return std::numeric_limits<T>::epsilon(); }
 
+/// T in a non-deduced context: `slerp(qa, qb, 0.5)` then takes T from the
+/// quaternions and converts the literal, also for float quaternions.
+template <class T> struct identity { using type = T; };
+template <class T> using scalar_of = typename identity<T>::type;
+
 template <class T> constexpr T pi() { return T(3.141592653589793238462643383279502884L); }
 
 template <class T> inline T dot(const vec3<T>& a, const vec3<T>& b) {
