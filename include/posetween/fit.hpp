@@ -134,6 +134,14 @@ template <class W> struct moments {
 constexpr std::size_t lanes = 4;
 constexpr std::size_t lanes_from = 32;
 
+/// Calls one(i, l) for every point i < n, with l = i mod L its lane.
+template <std::size_t L, class F> void for_each_in_lanes(std::size_t n, F&& one) {
+  std::size_t i = 0;
+  for (; i + L <= n; i += L)
+    for (std::size_t l = 0; l < L; ++l) one(i + l, l);
+  for (std::size_t l = 0; i < n; ++i, ++l) one(i, l);
+}
+
 /// One pass over the points: the moments about (oa, ob), in W.
 template <class W, bool weighted, std::size_t L, class T>
 moments<W> accumulate(const point_view<T>& from, const point_view<T>& to, const T* weights,
@@ -164,10 +172,7 @@ moments<W> accumulate(const point_view<T>& from, const point_view<T>& to, const 
     const W b2 = bx * bx + by * by + bz * bz;
     bb[l] += weighted ? w * b2 : b2;
   };
-  std::size_t i = 0;
-  for (; i + L <= n; i += L)
-    for (std::size_t l = 0; l < L; ++l) one(i + l, l);
-  for (std::size_t l = 0; i < n; ++i, ++l) one(i, l);
+  for_each_in_lanes<L>(n, one);
   moments<W> m;
   m.bad_weight = bad;
   for (std::size_t l = 0; l < L; ++l) {
@@ -205,10 +210,7 @@ void residuals(const point_view<T>& from, const point_view<T>& to, const T* weig
     const W m2 = weighted ? (w > W(0) ? e2 : W(0)) : e2;
     mx[l] = mx[l] < m2 ? m2 : mx[l];
   };
-  std::size_t i = 0;
-  for (; i + L <= n; i += L)
-    for (std::size_t l = 0; l < L; ++l) one(i + l, l);
-  for (std::size_t l = 0; i < n; ++i, ++l) one(i, l);
+  for_each_in_lanes<L>(n, one);
   sum = 0;
   max2 = 0;
   for (std::size_t l = 0; l < L; ++l) {
@@ -355,14 +357,12 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   const quat<W> rw = quat<W>{q[1], q[2], q[3], q[0]}.normalized();
   const mat3<W> r = rw.matrix();
 
-  // Scale (Umeyama 1991, eq. 42): s = trace(R^T C_ba) / ra^2.
-  W s = 1;
-  if (options.with_scale && ra > W(0)) {
-    W tr = 0;
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t j = 0; j < 3; ++j) tr += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];  // R_ji C_ij
-    s = tr / ra2;
-  }
+  // The alignment trace(R^T C_ba) = sum R_ji C_ij; the scale (Umeyama
+  // 1991, eq. 42) is alignment / ra^2.
+  W alignment = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) alignment += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];
+  const W s = options.with_scale && ra > W(0) ? alignment / ra2 : W(1);
   const vec3<W> t = cb - r * ca * s;
 
   out.status = (rank >= 2 && !target_collapsed) ? fit_status::ok : fit_status::degenerate;
@@ -383,10 +383,7 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
     out.max_error = T(std::sqrt(emax));
   } else {
     // |sR a - b|^2 summed = s^2 ra^2 + rb^2 - 2 s trace(R^T C_ba), per weight.
-    W tr = 0;
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t j = 0; j < 3; ++j) tr += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];
-    out.rms = T(std::sqrt(std::max(W(0), s * s * ra2 + rb2 - W(2) * s * tr)));
+    out.rms = T(std::sqrt(std::max(W(0), s * s * ra2 + rb2 - W(2) * s * alignment)));
   }
   return out;
 }

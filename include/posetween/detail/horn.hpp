@@ -96,6 +96,38 @@ std::array<T, 4> polish(const std::array<std::array<T, 4>, 4>& n, const std::arr
   return out;
 }
 
+/// The 2x2 minors of rows 0-1 (a) and rows 2-3 (b) of a 4x4 matrix, from
+/// which its determinant and every cofactor follow (Laplace expansion;
+/// Eberly, "The Laplace Expansion Theorem: Computing the Determinants and
+/// Inverses of Matrices").
+template <class T> struct laplace_minors {
+  T a0, a1, a2, a3, a4, a5, b0, b1, b2, b3, b4, b5;
+  explicit laplace_minors(const std::array<std::array<T, 4>, 4>& m)
+      : a0(m[0][0] * m[1][1] - m[0][1] * m[1][0]), a1(m[0][0] * m[1][2] - m[0][2] * m[1][0]),
+        a2(m[0][0] * m[1][3] - m[0][3] * m[1][0]), a3(m[0][1] * m[1][2] - m[0][2] * m[1][1]),
+        a4(m[0][1] * m[1][3] - m[0][3] * m[1][1]), a5(m[0][2] * m[1][3] - m[0][3] * m[1][2]),
+        b0(m[2][0] * m[3][1] - m[2][1] * m[3][0]), b1(m[2][0] * m[3][2] - m[2][2] * m[3][0]),
+        b2(m[2][0] * m[3][3] - m[2][3] * m[3][0]), b3(m[2][1] * m[3][2] - m[2][2] * m[3][1]),
+        b4(m[2][1] * m[3][3] - m[2][3] * m[3][1]), b5(m[2][2] * m[3][3] - m[2][3] * m[3][2]) {}
+  T det() const { return a0 * b5 - a1 * b4 + a2 * b3 + a3 * b2 - a4 * b1 + a5 * b0; }
+};
+
+/// The largest root of a real-rooted polynomial by Newton's method from x,
+/// an upper bound of it (the iterates then fall monotonically onto the
+/// root). `p(x, value, slope)` evaluates the polynomial; the iteration stops
+/// when a step is below 4 eps (|x| + scale).
+template <class T, class P> T largest_root(P&& p, T x, T scale) {
+  for (int it = 0; it < 60; ++it) {
+    T value, slope;
+    p(x, value, slope);
+    if (!(slope > T(0))) break;
+    const T step = value / slope;
+    x -= step;
+    if (std::abs(step) <= T(4) * eps<T>() * (std::abs(x) + scale)) break;
+  }
+  return x;
+}
+
 /// The top eigenpair of Horn's matrix of `s`, given an upper bound of its
 /// largest eigenvalue (sqrt(3) |s|_F always is one; for covariances
 /// normalised by both RMS radii, 1 is).
@@ -119,42 +151,23 @@ template <class T> horn_top_result<T> horn_top(const cross_covariance<T>& s, T u
                   s[0][1] * (s[1][0] * s[2][2] - s[1][2] * s[2][0]) +
                   s[0][2] * (s[1][0] * s[2][1] - s[1][1] * s[2][0]);
   const T c1 = T(-8) * det_s;
-  // det(N) by 2x2 minors of rows 0-1 and rows 2-3 (Laplace).
-  const auto det4 = [](const std::array<std::array<T, 4>, 4>& m) {
-    const T a01 = m[0][0] * m[1][1] - m[0][1] * m[1][0], a02 = m[0][0] * m[1][2] - m[0][2] * m[1][0];
-    const T a03 = m[0][0] * m[1][3] - m[0][3] * m[1][0], a12 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
-    const T a13 = m[0][1] * m[1][3] - m[0][3] * m[1][1], a23 = m[0][2] * m[1][3] - m[0][3] * m[1][2];
-    const T b01 = m[2][0] * m[3][1] - m[2][1] * m[3][0], b02 = m[2][0] * m[3][2] - m[2][2] * m[3][0];
-    const T b03 = m[2][0] * m[3][3] - m[2][3] * m[3][0], b12 = m[2][1] * m[3][2] - m[2][2] * m[3][1];
-    const T b13 = m[2][1] * m[3][3] - m[2][3] * m[3][1], b23 = m[2][2] * m[3][3] - m[2][3] * m[3][2];
-    return a01 * b23 - a02 * b13 + a03 * b12 + a12 * b03 - a13 * b02 + a23 * b01;
-  };
-  const T c0 = det4(n);
-
-  T l = upper_bound;
-  for (int it = 0; it < 60; ++it) {
-    const T l2 = l * l;
-    const T p = (l2 + c2) * l2 + c1 * l + c0;
-    const T dp = (T(4) * l2 + T(2) * c2) * l + c1;
-    if (!(dp > T(0))) break;
-    const T step = p / dp;
-    l -= step;
-    if (std::abs(step) <= T(4) * eps<T>() * std::abs(l)) break;
-  }
+  const T c0 = laplace_minors<T>(n).det();
+  const T l = largest_root(
+      [&](T x, T& value, T& slope) {
+        const T x2 = x * x;
+        value = (x2 + c2) * x2 + c1 * x + c0;
+        slope = (T(4) * x2 + T(2) * c2) * x + c1;
+      },
+      upper_bound, T(0));
 
   // adj(N - l I) = prod(gaps) v v^T: symmetric, every column a multiple of
   // v, and its diagonal prod(gaps) v_c^2 names the largest column (the c
-  // with the largest |v_c|). The cofactors from the 2x2 minors of rows 0-1
-  // and rows 2-3 (Laplace expansion; Eberly, "The Laplace Expansion
-  // Theorem: Computing the Determinants and Inverses of Matrices").
+  // with the largest |v_c|).
   std::array<std::array<T, 4>, 4> m = n;
   for (std::size_t i = 0; i < 4; ++i) m[i][i] -= l;
-  const T a0 = m[0][0] * m[1][1] - m[0][1] * m[1][0], a1 = m[0][0] * m[1][2] - m[0][2] * m[1][0];
-  const T a2 = m[0][0] * m[1][3] - m[0][3] * m[1][0], a3 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
-  const T a4 = m[0][1] * m[1][3] - m[0][3] * m[1][1], a5 = m[0][2] * m[1][3] - m[0][3] * m[1][2];
-  const T b0 = m[2][0] * m[3][1] - m[2][1] * m[3][0], b1 = m[2][0] * m[3][2] - m[2][2] * m[3][0];
-  const T b2 = m[2][0] * m[3][3] - m[2][3] * m[3][0], b3 = m[2][1] * m[3][2] - m[2][2] * m[3][1];
-  const T b4 = m[2][1] * m[3][3] - m[2][3] * m[3][1], b5 = m[2][2] * m[3][3] - m[2][3] * m[3][2];
+  const laplace_minors<T> mm(m);
+  const T a0 = mm.a0, a1 = mm.a1, a2 = mm.a2, a3 = mm.a3, a4 = mm.a4, a5 = mm.a5;
+  const T b0 = mm.b0, b1 = mm.b1, b2 = mm.b2, b3 = mm.b3, b4 = mm.b4, b5 = mm.b5;
   const T adj[4][4] = {
       {m[1][1] * b5 - m[1][2] * b4 + m[1][3] * b3, -m[0][1] * b5 + m[0][2] * b4 - m[0][3] * b3,
        m[3][1] * a5 - m[3][2] * a4 + m[3][3] * a3, -m[2][1] * a5 + m[2][2] * a4 - m[2][3] * a3},
@@ -180,23 +193,19 @@ template <class T> horn_top_result<T> horn_top(const cross_covariance<T>& s, T u
   if (!(best2 > gate * gate) || !std::isfinite(best2)) return horn_top_jacobi(n);
 
   const T inv = T(1) / std::sqrt(best2);
-  T rayleigh = l;
-  horn_top_result<T> out{
-      polish(n, {column[0] * inv, column[1] * inv, column[2] * inv, column[3] * inv}, rayleigh), l, l};
+  T lambda1 = l;  // polish replaces it by the Rayleigh quotient, exact to rounding
+  const std::array<T, 4> q =
+      polish(n, {column[0] * inv, column[1] * inv, column[2] * inv, column[3] * inv}, lambda1);
   // lambda2: the largest root of the deflated cubic p(x) / (x - l), by
-  // Newton from l downward (monotone again).
+  // Newton from l downward.
   const T d2 = l, d1 = c2 + l * l, d0 = c1 + l * (c2 + l * l);
-  T x = l;
-  for (int it = 0; it < 60; ++it) {
-    const T p = ((x + d2) * x + d1) * x + d0;
-    const T dp = (T(3) * x + T(2) * d2) * x + d1;
-    if (!(dp > T(0))) break;
-    const T step = p / dp;
-    x -= step;
-    if (std::abs(step) <= T(4) * eps<T>() * (std::abs(x) + scale)) break;
-  }
-  out.lambda1 = rayleigh;
-  out.lambda2 = std::min(x, rayleigh);
+  const T lambda2 = largest_root(
+      [&](T x, T& value, T& slope) {
+        value = ((x + d2) * x + d1) * x + d0;
+        slope = (T(3) * x + T(2) * d2) * x + d1;
+      },
+      l, scale);
+  horn_top_result<T> out{q, lambda1, std::min(lambda2, lambda1)};
   return out;
 }
 
