@@ -86,6 +86,14 @@ bool load_image_nothing(tinygltf::Image*, const int, std::string*, std::string*,
 
 // --- writing -------------------------------------------------------------------
 
+/// x y z of each vector as float, as glTF stores them.
+std::vector<float> floats(const std::vector<vec3d>& v) {
+  std::vector<float> out;
+  out.reserve(v.size() * 3);
+  for (const auto& p : v) out.insert(out.end(), {float(p.x), float(p.y), float(p.z)});
+  return out;
+}
+
 struct builder {
   tinygltf::Model model;
   std::vector<unsigned char>& bytes() { return model.buffers[0].data; }
@@ -130,15 +138,12 @@ struct builder {
     return int(model.accessors.size() - 1);
   }
 
-  /// The mesh as one triangle primitive (polygons fan-triangulated).
-  void add_mesh(const mesh& topo, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
-    std::vector<float> p;
-    p.reserve(positions.size() * 3);
-    for (const auto& v : positions) { p.push_back(float(v.x)); p.push_back(float(v.y)); p.push_back(float(v.z)); }
+  /// The mesh as one triangle primitive, laid out by `layout`.
+  void add_mesh(const gltf_layout& layout, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.attributes["POSITION"] = add(p, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size(),
-                                      TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);
+    prim.attributes["POSITION"] = add(floats(positions), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                                      positions.size(), TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);
     // glTF requires unit normals: write them only if all can be normalised.
     bool unit = !normals.empty();
     std::vector<float> n;
@@ -150,25 +155,15 @@ struct builder {
     if (unit)
       prim.attributes["NORMAL"] = add(n, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, normals.size(),
                                       TINYGLTF_TARGET_ARRAY_BUFFER, false, 3);
-    if (!topo.texcoords.empty()) {
+    if (!layout.texcoords.empty()) {
       std::vector<float> t;
-      for (const auto& v : topo.texcoords) { t.push_back(float(v.x)); t.push_back(float(v.y)); }
+      for (const auto& v : layout.texcoords) { t.push_back(float(v.x)); t.push_back(float(v.y)); }
       prim.attributes["TEXCOORD_0"] = add(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
-                                          topo.texcoords.size(), TINYGLTF_TARGET_ARRAY_BUFFER, false, 2);
+                                          layout.texcoords.size(), TINYGLTF_TARGET_ARRAY_BUFFER, false, 2);
     }
-    std::vector<std::uint32_t> idx;
-    std::size_t k = 0;
-    for (const std::uint32_t size : topo.face_sizes) {
-      for (std::uint32_t j = 1; j + 1 < size; ++j) {
-        idx.push_back(topo.face_indices[k]);
-        idx.push_back(topo.face_indices[k + j]);
-        idx.push_back(topo.face_indices[k + j + 1]);
-      }
-      k += size;
-    }
-    if (!idx.empty())
-      prim.indices = add(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size(),
-                         TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false, 1);
+    if (!layout.triangles.empty())
+      prim.indices = add(layout.triangles, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                         layout.triangles.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false, 1);
     else
       prim.mode = TINYGLTF_MODE_POINTS;  // a point cloud stays a point cloud
     tinygltf::Mesh m;
@@ -194,39 +189,6 @@ struct builder {
   }
 };
 
-/// glTF holds one UV per vertex: where a mesh has UV seams (per-corner UVs
-/// that differ at a shared vertex), each distinct (vertex, UV) pair becomes
-/// a glTF vertex. `source[i]` is the mesh vertex of glTF vertex i.
-struct seam_split {
-  mesh topology;  // faces and per-vertex UVs of the split mesh
-  std::vector<std::uint32_t> source;
-  template <class V> std::vector<V> take(const std::vector<V>& per_vertex) const {
-    std::vector<V> out;
-    if (per_vertex.empty()) return out;
-    out.reserve(source.size());
-    for (const std::uint32_t i : source) out.push_back(per_vertex[i]);
-    return out;
-  }
-};
-
-seam_split split_seams(const mesh& m) {
-  seam_split s;
-  s.topology.face_sizes = m.face_sizes;
-  s.topology.face_indices.reserve(m.face_indices.size());
-  std::map<std::tuple<std::uint32_t, double, double>, std::uint32_t> index;
-  for (std::size_t k = 0; k < m.face_indices.size(); ++k) {
-    const std::uint32_t v = m.face_indices[k];
-    const glm::dvec2 uv = m.corner_texcoords[k];
-    const auto [it, added] = index.emplace(std::make_tuple(v, uv.x, uv.y), std::uint32_t(s.source.size()));
-    if (added) {
-      s.source.push_back(v);
-      s.topology.texcoords.push_back(uv);
-    }
-    s.topology.face_indices.push_back(it->second);
-  }
-  return s;
-}
-
 }  // namespace
 
 mesh read_gltf(const std::string& path) {
@@ -234,8 +196,7 @@ mesh read_gltf(const std::string& path) {
   loader.SetImageLoader(load_image_nothing, nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  const bool binary = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".glb") == 0 ||
-                                           path.compare(path.size() - 4, 4, ".GLB") == 0);
+  const bool binary = format_of(path) == mesh_format::glb;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   if (!ok) {
@@ -318,15 +279,38 @@ mesh read_gltf(const std::string& path) {
   return out;
 }
 
-void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
+gltf_layout make_gltf_layout(const mesh& m) {
+  gltf_layout layout;
+  std::vector<std::uint32_t> vertex_of_corner;  // with seams: the glTF vertex of each face corner
+  if (!m.corner_texcoords.empty()) {
+    std::map<std::tuple<std::uint32_t, double, double>, std::uint32_t> index;
+    for (std::size_t k = 0; k < m.face_indices.size(); ++k) {
+      const std::uint32_t v = m.face_indices[k];
+      const glm::dvec2 uv = m.corner_texcoords[k];
+      const auto [it, added] = index.emplace(std::make_tuple(v, uv.x, uv.y), std::uint32_t(layout.source.size()));
+      if (added) {
+        layout.source.push_back(v);
+        layout.texcoords.push_back(uv);
+      }
+      vertex_of_corner.push_back(it->second);
+    }
+  } else {
+    layout.texcoords = m.texcoords;
+  }
+  mesh corners;  // the faces over glTF vertices
+  corners.face_sizes = m.face_sizes;
+  corners.face_indices = vertex_of_corner.empty() ? m.face_indices : vertex_of_corner;
+  for_each_triangle(corners, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    layout.triangles.insert(layout.triangles.end(), {a, b, c});
+  });
+  return layout;
+}
+
+void encode_gltf_frame(std::string& out, bool binary, const gltf_layout& layout,
                        const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
   builder b;
-  if (!topology.corner_texcoords.empty()) {
-    const seam_split split = split_seams(topology);
-    b.add_mesh(split.topology, split.take(positions), split.take(normals));
-  } else {
-    b.add_mesh(topology, positions, normals);
-  }
+  std::vector<vec3d> pos_buffer, nrm_buffer;
+  b.add_mesh(layout, layout.take(positions, pos_buffer), layout.take(normals, nrm_buffer));
   tinygltf::Node node;
   node.name = "posetween";
   node.mesh = 0;
@@ -334,24 +318,17 @@ void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
   b.encode(out, binary);
 }
 
-void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
+void encode_gltf_animation(std::string& out, bool binary, const gltf_layout& layout,
                            const std::vector<vec3d>& local_positions, const std::vector<vec3d>& local_normals,
                            const std::vector<vec3d>& displacement_in, const node_keys& keys) {
   builder b;
-  std::vector<vec3d> displacement = displacement_in;
-  if (!topology.corner_texcoords.empty()) {
-    const seam_split split = split_seams(topology);
-    b.add_mesh(split.topology, split.take(local_positions), split.take(local_normals));
-    displacement = split.take(displacement_in);
-  } else {
-    b.add_mesh(topology, local_positions, local_normals);
-  }
+  std::vector<vec3d> pos_buffer, nrm_buffer, disp_buffer;
+  b.add_mesh(layout, layout.take(local_positions, pos_buffer), layout.take(local_normals, nrm_buffer));
+  const std::vector<vec3d>& displacement = layout.take(displacement_in, disp_buffer);
   const bool morph = !displacement.empty();
   if (morph) {
-    std::vector<float> d;
-    for (const auto& v : displacement) { d.push_back(float(v.x)); d.push_back(float(v.y)); d.push_back(float(v.z)); }
-    const int target = b.add(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, displacement.size(),
-                             TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);  // min/max are required here too
+    const int target = b.add(floats(displacement), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                             displacement.size(), TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);  // min/max required here too
     b.model.meshes[0].primitives[0].targets.push_back({{"POSITION", target}});
     b.model.meshes[0].weights = {0.0};
   }
@@ -363,12 +340,10 @@ void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
   node.rotation = {q0.x, q0.y, q0.z, q0.w};
   b.add_scene(node);
 
-  std::vector<float> times, translations, rotations, weights;
+  std::vector<float> times, rotations, weights;
   posetween::quat<double> previous = keys.rotations[0];
   for (std::size_t k = 0; k < keys.times.size(); ++k) {
     times.push_back(float(keys.times[k]));
-    const auto& t = keys.translations[k];
-    translations.insert(translations.end(), {float(t.x), float(t.y), float(t.z)});
     // Neighbouring keys in one hemisphere: engines that interpolate
     // components (Blender does) would otherwise swing through a long way.
     posetween::quat<double> q = keys.rotations[k];
@@ -379,7 +354,7 @@ void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
   }
   const std::size_t n = keys.times.size();
   const int input = b.add(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, 0, true, 1);
-  const int tr = b.add(translations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
+  const int tr = b.add(floats(keys.translations), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
   const int ro = b.add(rotations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, 0, false, 4);
   std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
   if (morph)

@@ -3,6 +3,7 @@
 // default scene, node transforms applied) and writing frames, static or as
 // one animated node.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,32 @@ namespace tween {
 /// one mesh. Throws io_error naming the file.
 mesh read_gltf(const std::string& path);
 
+/// How a mesh maps onto glTF vertices and triangles; build it once per run,
+/// not per frame. glTF holds one UV per vertex: where the mesh has UV seams
+/// (corner UVs that differ at a shared vertex), each distinct (vertex, UV)
+/// pair becomes a glTF vertex, `source[i]` being the mesh vertex of glTF
+/// vertex i; without seams the vertices are the mesh's own.
+struct gltf_layout {
+  std::vector<std::uint32_t> source;     // empty: glTF vertex i is mesh vertex i
+  std::vector<glm::dvec2> texcoords;     // one per glTF vertex, or empty
+  std::vector<std::uint32_t> triangles;  // 3 glTF vertex indices each (fan triangulation)
+
+  /// Per-vertex data of the mesh, per glTF vertex: `values` itself without
+  /// seams, else gathered into `buffer`.
+  template <class V>
+  const std::vector<V>& take(const std::vector<V>& values, std::vector<V>& buffer) const {
+    if (source.empty() || values.empty()) return values;
+    buffer.clear();
+    buffer.reserve(source.size());
+    for (const std::uint32_t i : source) buffer.push_back(values[i]);
+    return buffer;
+  }
+};
+gltf_layout make_gltf_layout(const mesh& m);
+
 /// A static glTF of one frame (binary: GLB; else .gltf with the buffer
 /// embedded as a data URI).
-void encode_gltf_frame(std::string& out, bool binary, const mesh& topology,
+void encode_gltf_frame(std::string& out, bool binary, const gltf_layout& layout,
                        const std::vector<vec3d>& positions, const std::vector<vec3d>& normals);
 
 /// The keys of an animated node: one per frame.
@@ -35,7 +59,7 @@ struct node_keys {
 /// rotation follow `keys` with LINEAR samplers; if `displacement` is not
 /// empty, also one morph target (POSITION offsets in the local frame) whose
 /// weight follows keys.weights.
-void encode_gltf_animation(std::string& out, bool binary, const mesh& topology,
+void encode_gltf_animation(std::string& out, bool binary, const gltf_layout& layout,
                            const std::vector<vec3d>& local_positions,
                            const std::vector<vec3d>& local_normals,
                            const std::vector<vec3d>& displacement, const node_keys& keys);

@@ -453,22 +453,16 @@ void encode_stl(std::string& s, const mesh& topo, const std::vector<vec3d>& pos)
   header.resize(80, ' ');
   s += header;
   put_bytes(s, triangles);
-  std::size_t k = 0;
-  for (const std::uint32_t size : topo.face_sizes) {
-    for (std::uint32_t j = 1; j + 1 < size; ++j) {  // fan triangulation
-      const vec3d& a = pos[topo.face_indices[k]];
-      const vec3d& b = pos[topo.face_indices[k + j]];
-      const vec3d& c = pos[topo.face_indices[k + j + 1]];
-      vec3d n = posetween::detail::cross(b - a, c - a);
-      const double len = posetween::detail::norm(n);
-      if (len > 0) n /= len;
-      for (const vec3d& v : {n, a, b, c}) {
-        put_bytes(s, float(v.x)); put_bytes(s, float(v.y)); put_bytes(s, float(v.z));
-      }
-      put_bytes(s, std::uint16_t(0));
+  for_each_triangle(topo, [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic) {
+    const vec3d &a = pos[ia], &b = pos[ib], &c = pos[ic];
+    vec3d n = posetween::detail::cross(b - a, c - a);
+    const double len = posetween::detail::norm(n);
+    if (len > 0) n /= len;
+    for (const vec3d& v : {n, a, b, c}) {
+      put_bytes(s, float(v.x)); put_bytes(s, float(v.y)); put_bytes(s, float(v.z));
     }
-    k += size;
-  }
+    put_bytes(s, std::uint16_t(0));
+  });
 }
 
 }  // namespace

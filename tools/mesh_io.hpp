@@ -38,6 +38,18 @@ struct mesh {
   std::vector<std::string> warnings;  // things the reader fixed up, for the user
 };
 
+/// Calls f(a, b, c) with the vertex indices of every triangle of the fan
+/// triangulation of each face (a polygon v0 v1 ... vk gives v0 vj vj+1), in
+/// face order; faces of fewer than 3 vertices give none.
+template <class F> void for_each_triangle(const mesh& m, F&& f) {
+  std::size_t k = 0;
+  for (const std::uint32_t size : m.face_sizes) {
+    for (std::uint32_t j = 1; j + 1 < size; ++j)
+      f(m.face_indices[k], m.face_indices[k + j], m.face_indices[k + j + 1]);
+    k += size;
+  }
+}
+
 enum class mesh_format { obj, off, ply, stl, glb, gltf };
 
 /// The format of a path by its extension (case-insensitive), if supported.

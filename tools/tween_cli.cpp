@@ -335,6 +335,9 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
     throw usage_error(e.what());
   }
   const number_format numbers{s.precision};
+  const bool gltf_out = *out_format == mesh_format::glb || *out_format == mesh_format::gltf;
+  const bool binary = *out_format == mesh_format::glb;
+  const gltf_layout layout = gltf_out ? make_gltf_layout(start) : gltf_layout{};
   const long count = range.second - range.first + 1;
   auto t_of = [&](long k) { return k == s.frames - 1 ? 1.0 : double(k) / double(s.frames - 1); };
 
@@ -350,7 +353,7 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
     // A residual below float resolution needs no morph target.
     const bool morph = motion.largest_residual > 1e-7 * diagonal;
     std::string bytes;
-    encode_gltf_animation(bytes, *out_format == mesh_format::glb, start, motion.local, start.normals,
+    encode_gltf_animation(bytes, binary, layout, motion.local, start.normals,
                           morph ? motion.residual : std::vector<vec3d>{}, keys);
     if (interrupted) throw run_error("interrupted");
     outputs.write(0, bytes);
@@ -371,8 +374,8 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
         if (i >= count || failed || interrupted) return;
         try {
           motion.frame(t_of(range.first + i), pos, nrm);
-          if (*out_format == mesh_format::glb || *out_format == mesh_format::gltf)
-            encode_gltf_frame(bytes, *out_format == mesh_format::glb, start, pos, nrm);
+          if (gltf_out)
+            encode_gltf_frame(bytes, binary, layout, pos, nrm);
           else
             encode_mesh(bytes, *out_format, start, pos, nrm, numbers);
           outputs.write(std::size_t(i), bytes);
