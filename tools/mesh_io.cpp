@@ -433,7 +433,11 @@ void encode_ply(std::string& s, const mesh& topo, const std::vector<vec3d>& pos,
   if (vn) s += "property float nx\nproperty float ny\nproperty float nz\n";
   if (vt) s += "property float u\nproperty float v\n";
   s += "element face " + std::to_string(topo.face_sizes.size()) + "\n";
-  s += "property list uchar int vertex_indices\nend_header\n";
+  // uchar counts, the common form, unless a face has more than 255 corners.
+  const bool wide_counts =
+      !topo.face_sizes.empty() && *std::max_element(topo.face_sizes.begin(), topo.face_sizes.end()) > 255;
+  s += wide_counts ? "property list uint int vertex_indices\nend_header\n"
+                   : "property list uchar int vertex_indices\nend_header\n";
   for (std::size_t i = 0; i < pos.size(); ++i) {
     put_bytes(s, float(pos[i].x)); put_bytes(s, float(pos[i].y)); put_bytes(s, float(pos[i].z));
     if (vn) { put_bytes(s, float(nrm[i].x)); put_bytes(s, float(nrm[i].y)); put_bytes(s, float(nrm[i].z)); }
@@ -441,7 +445,10 @@ void encode_ply(std::string& s, const mesh& topo, const std::vector<vec3d>& pos,
   }
   std::size_t k = 0;
   for (const std::uint32_t size : topo.face_sizes) {
-    put_bytes(s, std::uint8_t(size));
+    if (wide_counts)
+      put_bytes(s, std::uint32_t(size));
+    else
+      put_bytes(s, std::uint8_t(size));
     for (std::uint32_t j = 0; j < size; ++j, ++k) put_bytes(s, std::int32_t(topo.face_indices[k]));
   }
 }

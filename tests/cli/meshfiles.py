@@ -77,11 +77,12 @@ def read_ply_binary(path):
     k = len(props)
     verts = np.frombuffer(data, dtype="<f4", count=nv * k, offset=end).reshape(nv, k)
     pos = end + nv * k * 4
+    count_size = 4 if "property list uint int vertex_indices" in header else 1
     faces = []
     for _ in range(nf):
-        n = data[pos]
-        faces.append(list(struct.unpack_from("<%di" % n, data, pos + 1)))
-        pos += 1 + 4 * n
+        n = data[pos] if count_size == 1 else struct.unpack_from("<I", data, pos)[0]
+        faces.append(list(struct.unpack_from("<%di" % n, data, pos + count_size)))
+        pos += count_size + 4 * n
     assert pos == len(data), "trailing bytes in PLY"
     cols = {name: verts[:, i] for i, name in enumerate(props)}
     return np.stack([cols["x"], cols["y"], cols["z"]], axis=1).astype(float), faces, cols

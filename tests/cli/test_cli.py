@@ -209,6 +209,17 @@ class frames(cli_case):
         self.assertEqual(len(tris), 2 * len(self.faces))  # quads fan-split
         close(tris[0], want[[self.faces[0][0], self.faces[0][1], self.faces[0][2]]], atol=FLOAT_TOL)
 
+    def test_ply_faces_of_more_than_255_corners(self):
+        # A 300-gon: its corner count does not fit PLY's usual uchar.
+        a = np.linspace(0, 2 * np.pi, 300, endpoint=False)
+        v = np.stack([np.cos(a), np.sin(a) * 0.5, 0.1 * np.sin(3 * a)], axis=1)
+        mf.write_obj(self.start, v, [list(range(300))])
+        mf.write_obj(self.end, ROT.apply(v) + TRANS, [list(range(300))])
+        self.assert_ok(self.start, self.end, "-n", 2, "-o", self.path("big", "f%d.ply"))
+        got, faces, _ = mf.read_ply_binary(self.path("big", "f1.ply"))
+        self.assertEqual(faces, [list(range(300))])
+        close(got, ROT.apply(v) + TRANS, FLOAT_TOL)
+
     def test_outputs_read_back_as_inputs(self):
         # What tween_cli writes, it reads: PLY, OFF and GLB frames as poses.
         for ext in ("ply", "off", "glb"):
