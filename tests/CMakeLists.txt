@@ -5,7 +5,7 @@ include(Catch)
 add_library(posetween_test_main OBJECT test_main.cpp)
 target_link_libraries(posetween_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen posetween::posetween)
 
-foreach(name quat slerp rigid interpolate fit)
+foreach(name quat slerp rigid interpolate fit ease path)
   add_executable(${name}_test ${name}_test.cpp $<TARGET_OBJECTS:posetween_test_main>)
   target_link_libraries(${name}_test PRIVATE posetween::posetween posetween_warnings
                         Catch2::Catch2 Eigen3::Eigen)
@@ -52,3 +52,11 @@ if(POSETWEEN_BUILD_TOOLS)
   add_subdirectory(cli)
   add_subdirectory(render)
 endif()
+
+# The smooth path against scipy's RotationSpline (Debian's python3-scipy).
+add_executable(path_samples path_samples.cpp)
+target_link_libraries(path_samples PRIVATE posetween::posetween posetween_warnings)
+set(POSETWEEN_TEST_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy and scipy for the tests")
+add_test(NAME path.scipy COMMAND ${POSETWEEN_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_scipy.py
+         $<TARGET_FILE:path_samples>)
+set_tests_properties(path.scipy PROPERTIES LABELS unit)

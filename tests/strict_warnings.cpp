@@ -18,7 +18,15 @@ template <class T> T exercise() {
   const quat<T> q = slerp(s.rotation, d.rotation, T(0.25)) * nlerp(s.rotation, d.rotation, T(0.5));
   const quat<T> m = quat<T>::from_matrix(q.matrix()) * quat<T>::from_to(a[1], a[2]);
   const rigid<T> r = rigid<T>::from_matrix((s * d.inverse()).matrix());
-  return angle_between(m, pow(q, T(2))) + q.angle() + r.translation.x + f.rms + log(m).x +
+  path_options<T> po;
+  po.kind = path_kind::smooth;
+  po.ease = easing<T>::ease_in_out();
+  po.turns = {1, 0};
+  const pose_path<T> path = make_path<T>({rigid<T>::identity(), r, s}, {T(0), T(1), T(3)}, po);
+  const T along = path ? path.at(T(0.5)).translation.x + path.angular_velocity(T(2)).y +
+                             path.pivot_acceleration(T(2)).z + easing<T>::ease()(T(0.3))
+                       : T(0);
+  return along + angle_between(m, pow(q, T(2))) + q.angle() + r.translation.x + f.rms + log(m).x +
          pow(r, T(0.5)).rotation.w + exp(log(r)).translation.y;
 }
 }  // namespace

@@ -8,4 +8,6 @@
 #include <posetween/rigid.hpp>
 #include <posetween/slerp.hpp>
 #include <posetween/interpolate.hpp>
+#include <posetween/ease.hpp>
+#include <posetween/path.hpp>
 #include <posetween/fit.hpp>
