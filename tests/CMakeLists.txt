@@ -60,3 +60,12 @@ set(POSETWEEN_TEST_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy a
 add_test(NAME path.scipy COMMAND ${POSETWEEN_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_scipy.py
          $<TARGET_FILE:path_samples>)
 set_tests_properties(path.scipy PROPERTIES LABELS unit)
+
+# The stages of tween_cli, each tested on its own (tests/tools).
+if(POSETWEEN_BUILD_TOOLS)
+  foreach(stage read_scene match motion_plan write_frames)
+    add_executable(${stage}_test tools/${stage}_test.cpp $<TARGET_OBJECTS:posetween_test_main>)
+    target_link_libraries(${stage}_test PRIVATE tween_stages posetween_warnings Catch2::Catch2 Eigen3::Eigen)
+    catch_discover_tests(${stage}_test TEST_PREFIX "${stage}: " PROPERTIES LABELS stages)
+  endforeach()
+endif()

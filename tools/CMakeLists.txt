@@ -4,12 +4,26 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(tween_cli tween_cli.cpp mesh_io.cpp gltf_io.cpp output_files.cpp)
-target_link_libraries(tween_cli PRIVATE posetween::posetween posetween_warnings OpenMeshCore
-                      TinyGLTF::TinyGLTF CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+# The stages of tween_cli, one module each (see each header's first
+# paragraph): reading (read_scene and the format readers behind it),
+# matching, the motion plan, writing (the encoders and the output files).
+# A library, so that each stage has its own tests.
+add_library(tween_stages STATIC
+  formats.cpp
+  read_scene.cpp header_checks.cpp double_coordinates.cpp read_openmesh.cpp read_gltf.cpp
+  match.cpp
+  motion_plan.cpp
+  encode_mesh.cpp encode_gltf.cpp output_files.cpp write_frames.cpp console.cpp)
+target_include_directories(tween_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tween_stages PUBLIC posetween::posetween Threads::Threads
+                      PRIVATE posetween_warnings OpenMeshCore TinyGLTF::TinyGLTF)
+# GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
+# containers (instantiated in our file, so not silenced as a system header).
+set_source_files_properties(read_openmesh.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+
+add_executable(tween_cli tween_cli.cpp)
+target_link_libraries(tween_cli PRIVATE tween_stages posetween_warnings OpenMeshCore
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(POSETWEEN_INSTALL)
   install(TARGETS tween_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-# GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
-# containers (instantiated in our file, so not silenced as a system header).
-set_source_files_properties(mesh_io.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

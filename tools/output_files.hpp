@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh_io.hpp"
+#include "errors.hpp"
 
 namespace tween {
 

@@ -1,22 +1,18 @@
 #pragma once
-// glTF 2.0 through tinygltf: reading a pose (every triangle primitive of the
-// default scene, node transforms applied) and writing frames, static or as
-// one animated node.
+// The bytes of glTF 2.0 output: one static frame, or the mesh once with one
+// animated node (translation and rotation keys, and morph-target weights
+// for the fit's residuals).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <posetween/quat.hpp>
 
-#include "mesh_io.hpp"
+#include "scene.hpp"
 
 namespace tween {
-
-/// Reads every triangle primitive of the default scene (node world
-/// transforms applied, nodes in depth-first order, primitives in order) as
-/// one mesh. Throws io_error naming the file.
-mesh read_gltf(const std::string& path);
 
 /// How a mesh maps onto glTF vertices and triangles; build it once per run,
 /// not per frame. glTF holds one UV per vertex: where the mesh has UV seams
@@ -51,17 +47,19 @@ struct node_keys {
   std::vector<double> times;                      // seconds, increasing
   std::vector<vec3d> translations;                // node translation per key
   std::vector<posetween::quat<double>> rotations;  // node rotation per key (unit)
-  std::vector<double> weights;                    // morph target weight per key (if any)
+  /// Morph target weights: one per target per key, key after key (empty
+  /// without targets).
+  std::vector<double> weights;
 };
 
 /// An animated glTF: the mesh stored once in the node's local frame
 /// (`local_positions`, `local_normals`), one node whose translation and
-/// rotation follow `keys` with LINEAR samplers; if `displacement` is not
-/// empty, also one morph target (POSITION offsets in the local frame) whose
-/// weight follows keys.weights.
+/// rotation follow `keys` with LINEAR samplers; one morph target per entry
+/// of `displacements` (POSITION offsets in the local frame), whose weights
+/// follow keys.weights.
 void encode_gltf_animation(std::string& out, bool binary, const gltf_layout& layout,
                            const std::vector<vec3d>& local_positions,
                            const std::vector<vec3d>& local_normals,
-                           const std::vector<vec3d>& displacement, const node_keys& keys);
+                           const std::vector<std::vector<vec3d>>& displacements, const node_keys& keys);
 
 }  // namespace tween

@@ -1,0 +1,131 @@
+// The motion plan on its own: a mesh and key poses in, poses and vertex
+// positions per frame out.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "motion_plan.hpp"
+
+using namespace tween;
+using posetween::quatd;
+
+namespace {
+
+mesh asymmetric_mesh() {
+  mesh m;
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 40; ++i) m.positions.emplace_back(2 * u(g), u(g), 0.5 * u(g));
+  for (std::uint32_t i = 1; i + 1 < 40; ++i) {
+    m.face_sizes.push_back(3);
+    m.face_indices.insert(m.face_indices.end(), {0, i, i + 1});
+  }
+  return m;
+}
+
+matched_pose moved(const mesh& m, const rigidd& x, const std::string& name, double noise = 0) {
+  matched_pose p{name, {}, {}};
+  std::mt19937_64 g(11);
+  std::normal_distribution<double> n(0, noise > 0 ? noise : 1);
+  for (const auto& v : m.positions) p.positions.push_back(x.apply(v) + (noise > 0 ? vec3d(n(g), n(g), n(g)) : vec3d(0)));
+  return p;
+}
+
+double max_distance(const std::vector<vec3d>& a, const std::vector<vec3d>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, posetween::detail::norm(a[i] - b[i]));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("motion_plan: key frames are the key poses' own vertices, noise included", "[stages][plan]") {
+  const mesh m = asymmetric_mesh();
+  const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 1.0), {3, 0, 0}};
+  const rigidd x2{quatd::from_axis_angle({1, 1, 0}, 2.0) * x1.rotation, {5, 2, 1}};
+  for (auto interp : {posetween::path_kind::linear, posetween::path_kind::smooth}) {
+    std::vector<matched_pose> keys{match_start(scene{m, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-5),
+                                   moved(m, x2, "c.obj", 1e-5)};
+    const auto expected_b = keys[1].positions, expected_c = keys[2].positions;
+    plan_settings s;
+    s.frames = 31;
+    s.key_frames = {0, 10, 30};
+    s.interp = interp;
+    std::vector<std::string> warnings;
+    const motion_plan plan(m, std::move(keys), s, warnings);
+    plan.check_rigidity();
+    CHECK(warnings.empty());
+    std::vector<vec3d> pos, nrm;
+    plan.frame(0, pos, nrm);
+    CHECK(pos == m.positions);
+    plan.frame(10, pos, nrm);
+    CHECK(pos == expected_b);
+    plan.frame(30, pos, nrm);
+    CHECK(pos == expected_c);
+    // Next to a key the residual has nearly all been blended in: frames are
+    // continuous at the keys.
+    plan.frame(11, pos, nrm);
+    CHECK(max_distance(pos, expected_b) < 0.5);
+    // In between, the body is where the pose says, up to the blended noise.
+    plan.frame(5, pos, nrm);
+    const rigidd p = plan.pose(5);
+    std::vector<vec3d> rigid_only;
+    for (const auto& v : m.positions) rigid_only.push_back(p.apply(v));
+    CHECK(max_distance(pos, rigid_only) < 1e-4);
+  }
+}
+
+TEST_CASE("motion_plan: the pivot moves on a straight line between two keys", "[stages][plan]") {
+  const mesh m = asymmetric_mesh();
+  const rigidd x{quatd::from_axis_angle({0, 1, 0}, 2.5), {1, -2, 3}};
+  plan_settings s;
+  s.frames = 9;
+  s.key_frames = {0, 8};
+  std::vector<std::string> warnings;
+  const motion_plan plan(m, {match_start(scene{m, {}, {}}, "a.obj"), moved(m, x, "b.obj")}, s, warnings);
+  const vec3d c = plan.pivot(), xc = x.apply(c);
+  for (long k = 0; k <= 8; ++k) {
+    const vec3d want = c + (xc - c) * (double(k) / 8);
+    CHECK(posetween::detail::norm(plan.pose(k).apply(c) - want) < 1e-13);
+  }
+  CHECK(plan.morph_targets().empty());  // exact data: no residual worth a target
+}
+
+TEST_CASE("motion_plan: morph weights follow the segments", "[stages][plan]") {
+  const mesh m = asymmetric_mesh();
+  plan_settings s;
+  s.frames = 21;
+  s.key_frames = {0, 5, 20};
+  std::vector<std::string> warnings;
+  const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 0.5), {1, 0, 0}};
+  const motion_plan plan(m, {match_start(scene{m, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-4), moved(m, x1, "c.obj", 1e-4)},
+                         s, warnings);
+  REQUIRE(plan.morph_targets().size() == 2);
+  std::vector<double> w;
+  plan.morph_weights(0, w);
+  CHECK(w == std::vector<double>{0, 0});
+  plan.morph_weights(5, w);
+  CHECK(w == std::vector<double>{1, 0});
+  plan.morph_weights(20, w);
+  CHECK(w == std::vector<double>{0, 1});
+  plan.morph_weights(14, w);
+  CHECK(w[0] == Approx(1 - 9.0 / 15));
+  CHECK(w[1] == Approx(9.0 / 15));
+}
+
+TEST_CASE("motion_plan: a key that is not a rigid motion is refused, naming it", "[stages][plan]") {
+  const mesh m = asymmetric_mesh();
+  matched_pose bent = moved(m, rigidd::identity(), "bent.obj");
+  for (auto& p : bent.positions) p.x *= 1.5;
+  plan_settings s;
+  s.frames = 5;
+  s.key_frames = {0, 4};
+  std::vector<std::string> warnings;
+  const motion_plan plan(m, {match_start(scene{m, {}, {}}, "a.obj"), bent}, s, warnings);
+  try {
+    plan.check_rigidity();
+    FAIL("no error");
+  } catch (const run_error& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("bent.obj: not a rigid motion of a.obj: rms"));
+  }
+}

@@ -1,0 +1,100 @@
+// The reading stage on its own: files in, scenes or refusals out.
+#include <catch2/catch.hpp>
+
+#include "read_scene.hpp"
+#include "stage_util.hpp"
+
+using namespace tween;
+using stage_test::temp_dir;
+
+namespace {
+std::string error_of(const std::string& path) {
+  try {
+    read_scene(path);
+  } catch (const io_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("read_scene: OBJ in file order, in double, one part named after the file", "[stages][read]") {
+  temp_dir d;
+  const std::string p = d.file("box.obj", stage_test::cube_obj() + "v 0.1234567890123 0 0\n");
+  const scene s = read_scene(p);
+  REQUIRE(s.geometry.positions.size() == 9);
+  CHECK(s.geometry.positions[8].x == 0.1234567890123);  // OpenMesh alone would round to float
+  CHECK(s.geometry.face_sizes.size() == 6);
+  CHECK(s.geometry.face_sizes[0] == 4);
+  REQUIRE(s.parts.size() == 1);
+  CHECK(s.parts[0].name == "box");
+  CHECK(s.parts[0].vertex_count == 9);
+  CHECK(s.parts[0].face_count == 6);
+}
+
+TEST_CASE("read_scene: PLY and OFF headers are checked before OpenMesh reads", "[stages][read]") {
+  temp_dir d;
+  const std::string truncated = d.file("t.ply",
+                                       "ply\nformat binary_little_endian 1.0\nelement vertex 1000\n"
+                                       "property float x\nproperty float y\nproperty float z\nend_header\n");
+  CHECK_THAT(error_of(truncated), Catch::Contains("t.ply: truncated or corrupt: the header declares 1000 vertices"));
+  const std::string absurd = d.file("a.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999999999\n"
+                                             "property float x\nend_header\n");
+  CHECK_THAT(error_of(absurd), Catch::Contains("an absurd count"));
+  const std::string bad_count = d.file("c.ply", "ply\nformat ascii 1.0\nelement vertex x12\nend_header\n");
+  CHECK_THAT(error_of(bad_count), Catch::Contains("bad PLY element count 'x12'"));
+  const std::string off = d.file("o.off", "OFF\n100 1 0\n0 0 0\n");
+  CHECK_THAT(error_of(off), Catch::Contains("o.off: truncated or corrupt"));
+  const std::string stl = d.file("s.stl", std::string(80, ' ') + std::string("\x05\0\0\0", 4) + std::string(50, '\0'));
+  CHECK_THAT(error_of(stl), Catch::Contains("truncated or corrupt binary STL: the header declares 5 triangles"));
+}
+
+TEST_CASE("read_scene: refusals name the file and the reason", "[stages][read]") {
+  temp_dir d;
+  CHECK(error_of(d / "missing.obj") == d / "missing.obj" + ": no such file");
+  CHECK_THAT(error_of(d.path.string()), Catch::Contains("is a directory"));
+  CHECK_THAT(error_of(d.file("e.obj", "")), Catch::Contains("e.obj: empty file"));
+  CHECK_THAT(error_of(d.file("x.xyz", "1 2 3")), Catch::Contains("unsupported format '.xyz'"));
+  CHECK_THAT(error_of(d.file("g.obj", "garbage\n")), Catch::Contains("g.obj: no vertices"));
+  CHECK_THAT(error_of(d.file("n.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")),
+             Catch::Contains("vertex 0 has a non-finite or unreadable coordinate"));
+  CHECK_THAT(error_of(d.file("bad.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"scenes\": [{\"nodes\": [3]}]}")),
+             Catch::Contains("bad.gltf: a scene refers to a missing node"));
+  CHECK_THAT(error_of(d.file("nojson.gltf", "{{{")), Catch::Contains("not a valid glTF file"));
+}
+
+TEST_CASE("read_scene: glTF mesh nodes are parts, world transforms applied", "[stages][read]") {
+  temp_dir d;
+  // One triangle (3 float positions = 36 bytes), used by two nodes: the
+  // second translated by (10, 0, 0), as a child of a node named "arm".
+  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::string bytes(reinterpret_cast<const char*>(tri), sizeof tri);
+  std::string b64;
+  {
+    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+      unsigned v = unsigned(static_cast<unsigned char>(bytes[i])) << 16;
+      if (i + 1 < bytes.size()) v |= unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8;
+      if (i + 2 < bytes.size()) v |= unsigned(static_cast<unsigned char>(bytes[i + 2]));
+      b64 += t[(v >> 18) & 63];
+      b64 += t[(v >> 12) & 63];
+      b64 += i + 1 < bytes.size() ? t[(v >> 6) & 63] : '=';
+      b64 += i + 2 < bytes.size() ? t[v & 63] : '=';
+    }
+  }
+  const std::string doc =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+      R"("nodes":[{"name":"base","mesh":0,"children":[1]},{"name":"arm","translation":[10,0,0],"mesh":0}],)"
+      R"("meshes":[{"name":"tri","primitives":[{"attributes":{"POSITION":0}}]}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
+      R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+      R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}]})";
+  const scene s = read_scene(d.file("two.gltf", doc));
+  REQUIRE(s.parts.size() == 2);
+  CHECK(s.parts[0].name == "base");
+  CHECK(s.parts[1].name == "arm");
+  CHECK(s.parts[1].first_vertex == 3);
+  CHECK(s.parts[1].vertex_count == 3);
+  CHECK(s.geometry.positions[4].x == 11.0);
+  CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5});
+}

@@ -1,0 +1,140 @@
+#include "write_frames.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "console.hpp"
+#include "encode_gltf.hpp"
+
+namespace tween {
+namespace {
+
+void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
+                     const std::atomic<bool>& interrupted) {
+  node_keys keys;
+  std::vector<double> weights;
+  const auto targets = plan.morph_targets();
+  for (long k = spec.first; k <= spec.last; ++k) {
+    const rigidd p = plan.pose(k);
+    keys.times.push_back(double(k) / spec.fps);
+    keys.translations.push_back(p.apply(plan.pivot()));
+    keys.rotations.push_back(p.rotation);
+    if (!targets.empty()) {
+      plan.morph_weights(k, weights);
+      keys.weights.insert(keys.weights.end(), weights.begin(), weights.end());
+    }
+  }
+  std::string bytes;
+  encode_gltf_animation(bytes, spec.format == mesh_format::glb, make_gltf_layout(start), plan.local(), start.normals,
+                        targets, keys);
+  if (interrupted) throw run_error("interrupted");
+  outputs.write(0, bytes);
+}
+
+/// Frames in parallel: each worker owns its buffers, so memory does not
+/// grow with the number of frames.
+class sequence_writer {
+ public:
+  sequence_writer(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
+                  const std::atomic<bool>& interrupted)
+      : plan_(plan), start_(start), spec_(spec), outputs_(outputs), interrupted_(interrupted),
+        layout_(is_gltf(spec.format) ? make_gltf_layout(start) : gltf_layout{}),
+        count_(spec.last - spec.first + 1) {}
+
+  void run() {
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned workers = unsigned(std::min<long>(spec_.threads ? spec_.threads : hw, count_));
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w) pool.emplace_back([this] { work(); });
+    {
+      progress bar(spec_.show_progress, count_);
+      while (done_ < count_ && !failed_ && !interrupted_) {
+        bar.update(done_);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (next_ >= count_ + long(workers)) break;  // every worker has taken its last, empty turn
+      }
+      for (auto& t : pool) t.join();
+      bar.update(done_);
+    }
+    if (failed_) throw io_error(error_);
+    if (interrupted_) throw run_error("interrupted; no frames were written");
+  }
+
+ private:
+  void work() {
+    std::vector<vec3d> pos, nrm;
+    std::string bytes;
+    for (;;) {
+      const long i = next_++;
+      if (i >= count_ || failed_ || interrupted_) return;
+      try {
+        plan_.frame(spec_.first + i, pos, nrm);
+        if (is_gltf(spec_.format))
+          encode_gltf_frame(bytes, spec_.format == mesh_format::glb, layout_, pos, nrm);
+        else
+          encode_mesh(bytes, spec_.format, start_, pos, nrm, spec_.numbers);
+        outputs_.write(std::size_t(i), bytes);
+        ++done_;
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        if (!failed_) error_ = e.what();
+        failed_ = true;
+        return;
+      }
+    }
+  }
+
+  const motion_plan& plan_;
+  const mesh& start_;
+  const output_spec& spec_;
+  output_set& outputs_;
+  const std::atomic<bool>& interrupted_;
+  const gltf_layout layout_;
+  const long count_;
+  std::atomic<long> next_{0}, done_{0};
+  std::atomic<bool> failed_{false};
+  std::mutex error_mutex_;
+  std::string error_;
+};
+
+}  // namespace
+
+output_spec make_output_spec(const std::string& path) {
+  output_spec spec;
+  spec.path = path;
+  const auto format = format_of(path);
+  try {
+    spec.pattern = parse_pattern(path);
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(std::string("-o ") + e.what());
+  }
+  if (!format)
+    throw usage_error("-o '" + path + "': unsupported output extension (use .obj .ply .off .stl .glb with a " +
+                      "frame pattern such as frames/frame_%04d.obj, or anim.glb / anim.gltf)");
+  spec.format = *format;
+  if (!spec.pattern && !is_gltf(*format))
+    throw usage_error("-o '" + path + "': a " + name_of(*format) + " output needs a frame pattern such as frames/frame_%04d" +
+                      std::filesystem::path(path).extension().string() +
+                      " (one file per frame); only .glb/.gltf hold a whole animation");
+  return spec;
+}
+
+std::vector<std::string> output_paths(const output_spec& spec) {
+  if (!spec.pattern) return {spec.path};
+  std::vector<std::string> paths;
+  for (long k = spec.first; k <= spec.last; ++k) paths.push_back(spec.pattern->path(k + spec.start_number));
+  return paths;
+}
+
+void write_frames(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
+                  const std::atomic<bool>& interrupted) {
+  if (!spec.pattern)
+    write_animation(plan, start, spec, outputs, interrupted);
+  else
+    sequence_writer(plan, start, spec, outputs, interrupted).run();
+}
+
+}  // namespace tween

@@ -1,0 +1,49 @@
+#pragma once
+// Writing, the last stage: the plan's frames as files.
+//
+// Takes: the motion plan, START's mesh (the topology and attributes every
+// frame keeps) and what -o asked for. Gives: a sequence of mesh files (one
+// per frame, written in parallel, each worker with its own buffers) or one
+// animated glTF (the mesh once about the pivot, one node keyed per frame,
+// morph targets for the residuals), all through an output_set, so that the
+// files appear together on commit or not at all. Refuses -o values that
+// cannot work (usage_error) and reports write failures as io_error naming
+// the file; an interrupt stops it with a run_error and nothing written.
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "encode_mesh.hpp"
+#include "formats.hpp"
+#include "motion_plan.hpp"
+#include "output_files.hpp"
+
+namespace tween {
+
+/// What -o and its companions ask for.
+struct output_spec {
+  std::string path;                      ///< -o as given
+  mesh_format format = mesh_format::obj;
+  std::optional<frame_pattern> pattern;  ///< nothing: one animated glTF
+  long first = 0, last = 0;              ///< the frame range, both included
+  long start_number = 0;
+  double fps = 24;
+  number_format numbers;
+  unsigned threads = 0;  ///< 0: one per core
+  bool show_progress = false;
+};
+
+/// The spec of `-o path`; throws usage_error for an unsupported extension,
+/// a malformed pattern, or a mesh format without a pattern.
+output_spec make_output_spec(const std::string& path);
+
+/// The final paths, in frame order (one path for an animated glTF).
+std::vector<std::string> output_paths(const output_spec& spec);
+
+/// Writes every output of `spec` into `outputs` (not yet committed).
+void write_frames(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
+                  const std::atomic<bool>& interrupted);
+
+}  // namespace tween
