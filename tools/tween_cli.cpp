@@ -3,7 +3,7 @@
 // (read_scene -> match -> motion_plan -> write_frames), messages, the JSON
 // report and exit codes. All maths comes from the posetween headers.
 //
-//   tween_cli START END -n FRAMES -o OUTPUT [options]
+//   tween_cli P0 P1 [P2 ...] -n FRAMES -o OUTPUT [options]
 //
 // Exit status: 0 success, 1 failure (input, rigidity, writing), 2 usage.
 
@@ -49,6 +49,11 @@ struct settings {
   bool json = false;
   bool quiet = false;
   unsigned threads = 0;
+  std::string interp = "linear";
+  std::string ends = "chord";
+  std::string key_frames;
+  std::string ease = "linear";
+  std::string turns;
 };
 
 vec3d parse_point(const std::string& s) {
@@ -89,16 +94,104 @@ std::pair<long, long> parse_range(const std::string& s, long frames) {
   return {a, b};
 }
 
+/// "a,b,c" as integers; throws usage_error naming `option` otherwise.
+std::vector<long> parse_integers(const std::string& text, const std::string& option) {
+  std::vector<long> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stol(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw usage_error(option + ": '" + text + "' is not a comma-separated list of integers");
+    }
+  }
+  if (v.empty() || text.back() == ',') throw usage_error(option + ": '" + text + "' is not a comma-separated list of integers");
+  return v;
+}
+
+/// The frame of each key: --key-frames, or evenly spaced.
+std::vector<long> key_frames_of(const settings& s) {
+  const long keys = long(s.inputs.size());
+  if (s.key_frames.empty()) {
+    if (s.frames < keys)
+      throw usage_error("-n " + std::to_string(s.frames) + " is fewer frames than the " + std::to_string(keys) +
+                        " key poses (each key needs a frame of its own)");
+    std::vector<long> f;
+    for (long j = 0; j < keys; ++j) f.push_back(long(std::lround(double(j) * double(s.frames - 1) / double(keys - 1))));
+    return f;
+  }
+  const std::vector<long> f = parse_integers(s.key_frames, "--key-frames");
+  if (long(f.size()) != keys)
+    throw usage_error("--key-frames: " + std::to_string(f.size()) + " frames for " + std::to_string(keys) +
+                      " key poses (give one frame per pose)");
+  if (f.front() != 0 || f.back() != s.frames - 1)
+    throw usage_error("--key-frames: the first key is at frame 0 and the last at frame N - 1 = " +
+                      std::to_string(s.frames - 1) + " (got " + s.key_frames + ")");
+  for (std::size_t j = 1; j < f.size(); ++j)
+    if (f[j] <= f[j - 1]) throw usage_error("--key-frames: frames must increase strictly (got " + s.key_frames + ")");
+  return f;
+}
+
+/// --ease: a CSS keyword or cubic-bezier:x1,y1,x2,y2.
+posetween::easingd ease_of(const std::string& e) {
+  using posetween::easingd;
+  if (e == "linear") return easingd::linear();
+  if (e == "ease") return easingd::ease();
+  if (e == "in" || e == "ease-in") return easingd::ease_in();
+  if (e == "out" || e == "ease-out") return easingd::ease_out();
+  if (e == "in-out" || e == "ease-in-out") return easingd::ease_in_out();
+  const std::string prefix = "cubic-bezier:";
+  const std::string bad = "--ease: '" + e + "' is not linear, ease, in, out, in-out or cubic-bezier:X1,Y1,X2,Y2";
+  if (e.compare(0, prefix.size(), prefix) != 0) throw usage_error(bad);
+  std::vector<double> v;
+  std::stringstream in(e.substr(prefix.size()));
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size() || !std::isfinite(v.back())) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw usage_error(bad);
+    }
+  }
+  if (v.size() != 4) throw usage_error(bad);
+  if (!(v[0] >= 0 && v[0] <= 1 && v[2] >= 0 && v[2] <= 1))
+    throw usage_error("--ease: " + e + ": X1 and X2 must lie in [0, 1] (as in CSS), or time would run backwards");
+  return easingd::cubic_bezier(v[0], v[1], v[2], v[3]);
+}
+
+/// --turns: one integer per segment.
+std::vector<int> turns_of(const settings& s) {
+  if (s.turns.empty()) return {};
+  const std::vector<long> t = parse_integers(s.turns, "--turns");
+  if (t.size() + 1 != s.inputs.size())
+    throw usage_error("--turns: " + std::to_string(t.size()) + " values for " + std::to_string(s.inputs.size() - 1) +
+                      " segments (give one per segment between consecutive poses)");
+  std::vector<int> out;
+  for (const long k : t) {
+    if (std::abs(k) > 1000000) throw usage_error("--turns: " + std::to_string(k) + " turns is absurd");
+    out.push_back(int(k));
+  }
+  return out;
+}
+
 /// The motion settings, from arguments that CLI11 cannot check alone.
 plan_settings plan_settings_of(const settings& s) {
-  if (s.inputs.size() > 2)
-    throw usage_error("got " + std::to_string(s.inputs.size()) +
-                      " poses; this version interpolates between exactly 2 (START END)");
   if (s.frames < 2) throw usage_error("-n: need at least 2 frames (the start and the end), got " + std::to_string(s.frames));
   if (!(s.tolerance >= 0)) throw usage_error("--tolerance must be >= 0");
+  if (s.interp == "smooth" && s.motion == "screw")
+    throw usage_error("--motion screw applies to --interp linear; a smooth path turns about its pivot (decoupled)");
   plan_settings p;
   p.frames = s.frames;
-  p.key_frames = {0, s.frames - 1};
+  p.key_frames = key_frames_of(s);
+  p.interp = s.interp == "smooth" ? posetween::path_kind::smooth : posetween::path_kind::linear;
+  p.ends = s.ends == "natural" ? posetween::end_condition::natural : posetween::end_condition::chord;
+  p.ease = ease_of(s.ease);
+  p.turns = turns_of(s);
   p.motion = s.motion == "screw" ? posetween::motion::screw : posetween::motion::decoupled;
   p.tolerance = s.tolerance;
   if (s.pivot == "origin") p.pivot = vec3d(0);
@@ -179,8 +272,21 @@ void report_run(const settings& s, const motion_plan& plan, const output_spec& s
   report["frames"] = s.frames;
   report["frame_range"] = {spec.first, spec.last};
   report["motion"] = s.motion;
+  report["interp"] = s.interp;
+  report["ease"] = s.ease;
   report["pivot"] = {plan.pivot().x, plan.pivot().y, plan.pivot().z};
   report["outputs"] = finals;
+  nlohmann::json keys = nlohmann::json::array();
+  for (const plan_key& k : plan.keys()) {
+    const auto& kq = k.fit.transform.rotation;
+    const auto& kt = k.fit.transform.translation;
+    keys.push_back({{"file", k.path},
+                    {"frame", k.frame},
+                    {"rotation", {kq.x, kq.y, kq.z, kq.w}},
+                    {"translation", {kt.x, kt.y, kt.z}},
+                    {"rms", k.fit.rms}});
+  }
+  report["keys"] = keys;
 }
 
 int run(const settings& s, nlohmann::json& report, messages& say) {
@@ -219,7 +325,8 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
 
 void add_options(CLI::App& app, settings& s) {
   app.set_version_flag("--version", std::string("tween_cli (posetween) ") + posetween::version_string());
-  app.add_option("poses", s.inputs, "START END: the same mesh in two poses (OBJ, OFF, PLY, STL, glTF, GLB)")
+  app.add_option("poses", s.inputs,
+                 "P0 P1 [P2 ...]: the same mesh in two or more key poses (OBJ, OFF, PLY, STL, glTF, GLB)")
       ->required()
       ->expected(2, -1);
   app.add_option("-n,--frames", s.frames, "number of frames N >= 2; frame k is at t = k / (N - 1)")->required();
@@ -240,6 +347,19 @@ void add_options(CLI::App& app, settings& s) {
   app.add_option("--precision", s.precision, "digits in text formats; 0: shortest text exact in float")
       ->capture_default_str();
   app.add_option("--threads", s.threads, "frame writers (default: one per core)");
+  app.add_option("--interp", s.interp, "linear: each segment as two poses would move;\n"
+                                       "smooth: a C2 path through every key (no jerk at the middle keys)")
+      ->check(CLI::IsMember({"linear", "smooth"}))
+      ->capture_default_str();
+  app.add_option("--key-frames", s.key_frames, "F0,F1,...: the frame of each key pose, 0 first, N-1 last\n"
+                                               "(default: evenly spaced)");
+  app.add_option("--ease", s.ease, "time warp of every segment: linear, ease, in, out, in-out\n"
+                                   "or cubic-bezier:X1,Y1,X2,Y2 (as in CSS)")
+      ->capture_default_str();
+  app.add_option("--turns", s.turns, "K1,K2,...: extra full turns per segment (-1: the long way round)");
+  app.add_option("--end-condition", s.ends, "smooth paths at the first and last key: chord (scipy's) or natural")
+      ->check(CLI::IsMember({"chord", "natural"}))
+      ->capture_default_str();
   app.add_flag("--json", s.json, "print a JSON report on stdout");
   app.add_flag("-q,--quiet", s.quiet, "no messages except warnings and errors");
 }
@@ -285,10 +405,11 @@ int main(int argc, char** argv) {
 
   settings s;
   CLI::App app{
-      "Interpolates the rigid motion between two poses of the same mesh and writes it as a\n"
-      "sequence of frames or as one animated glTF.\n\n"
+      "Interpolates the rigid motion through two or more poses of the same mesh and writes\n"
+      "it as a sequence of frames or as one animated glTF.\n\n"
       "  tween_cli start.obj end.obj -n 30 -o frames/frame_%04d.obj\n"
-      "  tween_cli start.ply end.ply -n 48 -o anim.glb --fps 24\n",
+      "  tween_cli start.ply end.ply -n 48 -o anim.glb --fps 24\n"
+      "  tween_cli a.obj b.obj c.obj -n 90 -o anim.glb --interp smooth --key-frames 0,30,89\n",
       "tween_cli"};
   add_options(app, s);
   try {

@@ -90,6 +90,15 @@ class cli_case(unittest.TestCase):
             out += [os.path.relpath(os.path.join(root, f), self.dir) for f in files]
         return sorted(out)
 
+    def validate(self, *files):
+        if not VALIDATE:
+            self.skipTest("GLTF_VALIDATE not set")
+        p = subprocess.run(["node", VALIDATE] + list(files), capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        for line in p.stdout.splitlines():
+            if not line.startswith(" "):
+                self.assertIn(": 0 errors, 0 warnings", line)
+
     def assert_ok(self, *args):
         rc, out, err = run(*args)
         self.assertEqual(rc, 0, "tween_cli failed: " + err)
@@ -295,15 +304,6 @@ class frames(cli_case):
 
 
 class gltf(cli_case):
-    def validate(self, *files):
-        if not VALIDATE:
-            self.skipTest("GLTF_VALIDATE not set")
-        p = subprocess.run(["node", VALIDATE] + list(files), capture_output=True, text=True)
-        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
-        for line in p.stdout.splitlines():
-            if not line.startswith(" "):
-                self.assertIn(": 0 errors, 0 warnings", line)
-
     def test_the_validator_catches_errors(self):
         # The check below is only worth something if the validator can fail.
         if not VALIDATE:
@@ -420,7 +420,7 @@ class report_and_usage(cli_case):
         self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--motion", "wobble")
         self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--pivot", "1,2")
         self.assert_fails(2, self.start, self.end, "-n", 3, "-o", o, "--bogus")
-        self.assert_fails(2, self.start, self.end, self.end, "-n", 3, "-o", o, says=["exactly 2"])
+        self.assert_fails(2, self.start, self.end, self.end, "-n", 2, "-o", o, says=["fewer frames than the 3 key poses"])
 
     def test_never_overwrites_an_input(self):
         shutil.copy(self.start, self.path("f0.obj"))
@@ -554,6 +554,171 @@ class bad_input(cli_case):
         self.assertEqual(rc, 1, err)
         self.assertIn("write failed", err)
         self.assertEqual(self.files_under(), before, "a failed run left files behind")
+
+
+ROT2 = Rotation.from_rotvec([0.9, 0.4, -1.1])
+TRANS2 = np.array([-1.0, 3.0, 2.0])
+
+
+def frame_rotations(paths, v):
+    """The rotation of each written frame relative to v (scipy's Kabsch)."""
+    return [kabsch(v, mf.read_obj(p)[0])[0] for p in paths]
+
+
+def step_rates(rotations):
+    """The rotation vector of each step between consecutive frames, in the world frame."""
+    return np.array([(rotations[k + 1] * rotations[k].inv()).as_rotvec() for k in range(len(rotations) - 1)])
+
+
+class keys(cli_case):
+    """Three or more key poses: --interp, --key-frames, --ease, --turns."""
+
+    def setUp(self):
+        super().setUp()
+        self.mid = self.path("mid.obj")
+        self.v2 = ROT2.apply(ROT.apply(self.v) + TRANS) + TRANS2
+        mf.write_obj(self.mid, ROT.apply(self.v) + TRANS, self.faces, uv=self.uv)
+        self.end2 = self.path("end2.obj")
+        mf.write_obj(self.end2, self.v2, self.faces, uv=self.uv)
+
+    def frames(self, sub, n):
+        return [self.path(sub, "f%03d.obj" % k) for k in range(n)]
+
+    def test_three_poses_land_on_each_key_exactly(self):
+        # The middle pose at its key frame, to the last bit (17 digits).
+        n = 31
+        out, _ = self.assert_ok(self.start, self.mid, self.end2, "-n", n, "-o", self.path("a", "f%03d.obj"),
+                                "--key-frames", "0,12,30", "--precision", 17, "--json", "-q")
+        for k, want in ((0, self.v), (12, ROT.apply(self.v) + TRANS), (30, self.v2)):
+            got = mf.read_obj(self.path("a", "f%03d.obj" % k))[0]
+            close(got, mf.read_obj([self.start, self.mid, self.end2][[0, 12, 30].index(k)])[0], 0, "frame %d" % k)
+            close(got, want, 1e-12, "frame %d" % k)
+        report = json.loads(out)
+        self.assertEqual([k["frame"] for k in report["keys"]], [0, 12, 30])
+        self.assertEqual([k["file"] for k in report["keys"]], [self.start, self.mid, self.end2])
+        for k, (r, t) in zip(report["keys"][1:], ((ROT, TRANS), (ROT2 * ROT, ROT2.apply(TRANS) + TRANS2))):
+            self.assertLess((Rotation.from_quat(k["rotation"]).inv() * r).magnitude(), 1e-12)
+            close(k["translation"], t, 1e-12)
+            self.assertLess(k["rms"], 1e-12)
+        # Between keys, every frame is rigid and the linear motion turns at
+        # constant speed within each segment.
+        rots = frame_rotations(self.frames("a", n), self.v)
+        steps = np.linalg.norm(step_rates(rots), axis=1)
+        close(steps[:12], np.full(12, steps[0]), 1e-9)
+        close(steps[12:], np.full(18, steps[12]), 1e-9)
+
+    def test_default_key_frames_are_evenly_spaced(self):
+        out, _ = self.assert_ok(self.start, self.mid, self.end2, "-n", 9, "-o", self.path("d", "f%03d.obj"), "--json", "-q")
+        self.assertEqual([k["frame"] for k in json.loads(out)["keys"]], [0, 4, 8])
+        close(mf.read_obj(self.path("d", "f004.obj"))[0], ROT.apply(self.v) + TRANS, 2e-6)
+
+    def test_smooth_has_no_jump_in_angular_velocity_at_the_middle_key(self):
+        n, key = 121, 60
+        for interp in ("linear", "smooth"):
+            self.assert_ok(self.start, self.mid, self.end2, "-n", n, "-o", self.path(interp, "f%03d.obj"),
+                           "--interp", interp, "--precision", 17)
+        # w[k] is the rotation vector of the step from frame k to k+1, so
+        # dw[k] = w[k+1] - w[k] is h^2 times the angular acceleration, and a
+        # jump J of the angular velocity at the key shows as an outlier of
+        # size J h in dw there: its distance from the mean of its neighbours.
+        outlier = {}
+        for interp in ("linear", "smooth"):
+            w = step_rates(frame_rotations(self.frames(interp, n), self.v))
+            dw = np.diff(w, axis=0)
+            at = key - 1  # dw between the steps just before and just after the key
+            outlier[interp] = np.linalg.norm(dw[at] - (dw[at - 1] + dw[at + 1]) / 2)
+        # (A C2 path still has a jump of the jerk at the key, which leaves an
+        # outlier of order jerk h^3: measured 2.6e-5 here, against 5e-2 for
+        # the velocity jump of the linear path.)
+        self.assertGreater(outlier["linear"], 1e-2)  # the rate jumps at the key
+        self.assertLess(outlier["smooth"], 2e-3 * outlier["linear"], "smooth: the rate jumps at the middle key")
+
+    def test_turns_add_full_turns(self):
+        n = 61
+        self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("t", "f%03d.obj"), "--turns", 1, "--precision", 17)
+        steps = step_rates(frame_rotations(self.frames("t", n), self.v))
+        theta = ROT.magnitude()
+        self.assertAlmostEqual(np.linalg.norm(steps, axis=1).sum(), theta + 2 * np.pi, delta=1e-9)
+        # The long way round: 2 pi - theta the other way.
+        self.assert_ok(self.start, self.end, "-n", n, "-o", self.path("l", "f%03d.obj"), "--turns=-1", "--precision", 17)
+        steps = step_rates(frame_rotations(self.frames("l", n), self.v))
+        self.assertAlmostEqual(np.linalg.norm(steps, axis=1).sum(), 2 * np.pi - theta, delta=1e-9)
+        self.assertLess(np.dot(steps[0], ROT.as_rotvec()), 0)
+        close(mf.read_obj(self.path("l", "f%03d.obj" % (n - 1)))[0], ROT.apply(self.v) + TRANS, 1e-12)
+
+    def test_ease_in_out_starts_and_stops_at_each_key(self):
+        n = 41
+        self.assert_ok(self.start, self.mid, self.end2, "-n", n, "-o", self.path("e", "f%03d.obj"),
+                       "--ease", "in-out", "--key-frames", "0,20,40", "--precision", 17)
+        steps = np.linalg.norm(step_rates(frame_rotations(self.frames("e", n), self.v)), axis=1)
+        for first, last, mid in ((0, 19, 10), (20, 39, 30)):
+            self.assertLess(steps[first], 0.1 * steps[mid])
+            self.assertLess(steps[last], 0.1 * steps[mid])
+        close(mf.read_obj(self.path("e", "f020.obj"))[0], ROT.apply(self.v) + TRANS, 1e-12)
+        # cubic-bezier: the same curve as the keyword
+        self.assert_ok(self.start, self.mid, self.end2, "-n", n, "-o", self.path("b", "f%03d.obj"),
+                       "--ease", "cubic-bezier:0.42,0,0.58,1", "--key-frames", "0,20,40", "--precision", 17)
+        for k in (5, 27):
+            self.assertEqual(open(self.path("b", "f%03d.obj" % k)).read(), open(self.path("e", "f%03d.obj" % k)).read())
+
+    def test_animated_glb_through_noisy_keys_matches_the_frames(self):
+        mf.write_obj(self.mid, ROT.apply(self.v) + TRANS, self.faces, uv=self.uv, digits=6)
+        mf.write_obj(self.end2, self.v2, self.faces, uv=self.uv, digits=6)
+        n = 25
+        for interp in ("linear", "smooth"):
+            anim = self.path(interp + ".glb")
+            self.assert_ok(self.start, self.mid, self.end2, "-n", n, "-o", anim, "--interp", interp,
+                           "--key-frames", "0,9,24", "--ease", "ease")
+            self.assert_ok(self.start, self.mid, self.end2, "-n", n, "-o", self.path(interp, "f%03d.obj"),
+                           "--interp", interp, "--key-frames", "0,9,24", "--ease", "ease")
+            self.validate(anim)
+            doc, binary = mf.read_glb(anim)
+            a = doc["animations"][0]
+            chan = {c["target"]["path"]: a["samplers"][c["sampler"]]["output"] for c in a["channels"]}
+            tr = mf.accessor(doc, binary, chan["translation"])
+            ro = mf.accessor(doc, binary, chan["rotation"])
+            prim = doc["meshes"][0]["primitives"][0]
+            local = mf.accessor(doc, binary, prim["attributes"]["POSITION"]).astype(float)
+            self.assertEqual(len(prim["targets"]), 2)  # one residual per key after the first
+            disp = [mf.accessor(doc, binary, t["POSITION"]).astype(float) for t in prim["targets"]]
+            weights = mf.accessor(doc, binary, chan["weights"]).reshape(n, 2)
+            for k in range(n):
+                world = Rotation.from_quat(ro[k]).apply(local + weights[k, 0] * disp[0] + weights[k, 1] * disp[1]) + tr[k]
+                close(world, mf.read_obj(self.path(interp, "f%03d.obj" % k))[0], 2e-5, "%s key %d" % (interp, k))
+
+    def test_frame_range_with_keys_matches_the_full_run(self):
+        args = [self.start, self.mid, self.end2, "-n", 30, "--interp", "smooth", "--key-frames", "0,7,29", "--turns", "0,1"]
+        self.assert_ok(*args, "-o", self.path("full", "f%03d.obj"))
+        self.assert_ok(*args, "-o", self.path("part", "f%03d.obj"), "--frame-range", "5:12")
+        for k in range(5, 13):
+            self.assertEqual(open(self.path("full", "f%03d.obj" % k), "rb").read(),
+                             open(self.path("part", "f%03d.obj" % k), "rb").read())
+
+    def test_bad_keys_and_options(self):
+        o = self.path("bad", "f%d.obj")
+        three = (self.start, self.mid, self.end2)
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--key-frames", "0,9", says=["--key-frames: 2 frames for 3"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--key-frames", "0,9,9", says=["increase strictly"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--key-frames", "0,5,12", says=["last at frame N - 1 = 9"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--key-frames", "1,5,9", says=["first key is at frame 0"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--key-frames", "0,a,9", says=["--key-frames"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--turns", "1", says=["--turns: 1 values for 2 segments"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--turns", "1,x", says=["--turns"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--ease", "wobbly", says=["--ease"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--ease", "cubic-bezier:1.5,0,0.5,1", says=["X1 and X2"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--ease", "cubic-bezier:0.1,0.2", says=["--ease"])
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--interp", "cubic")
+        self.assert_fails(2, *three, "-n", 10, "-o", o, "--interp", "smooth", "--motion", "screw", says=["--motion screw"])
+        # A middle pose that is not the same mesh, or not rigid: exit 1 naming it.
+        bent = self.path("bent.obj")
+        mf.write_obj(bent, (ROT.apply(self.v) + TRANS) * [1.3, 1, 1], self.faces, uv=self.uv)
+        err = self.assert_fails(1, self.start, bent, self.end2, "-n", 10, "-o", o, says=["not a rigid motion"])
+        self.assertIn(bent + ": not a rigid motion of " + self.start, err)
+        other = self.path("other.obj")
+        mf.write_obj(other, self.v[:-1], [f for f in self.faces if max(f) < len(self.v) - 1])
+        self.assert_fails(1, self.start, self.mid, other, "-n", 10, "-o", o, says=[other + ": has 127 vertices"])
+        # Extra turns where nothing turns: no axis to turn about.
+        self.assert_fails(1, self.start, self.start, "-n", 10, "-o", o, "--turns", "1", says=["no axis to turn about"])
 
 
 if __name__ == "__main__":
