@@ -13,3 +13,7 @@ target_compile_options(fit_bench PRIVATE -O3 -march=x86-64-v2
 add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(accuracy_report PRIVATE posetween::posetween posetween_warnings Eigen3::Eigen)
+
+add_executable(path_bench path_bench.cpp)
+target_link_libraries(path_bench PRIVATE posetween::posetween posetween_warnings benchmark::benchmark)
+target_compile_options(path_bench PRIVATE -O3)

@@ -1,4 +1,4 @@
-foreach(name quat_basics slerp_path rigid_compose interpolate_poses fit_two_poses)
+foreach(name quat_basics slerp_path rigid_compose interpolate_poses fit_two_poses path_through_keys)
   add_executable(example_${name} ${name}.cpp)
   target_link_libraries(example_${name} PRIVATE posetween::posetween posetween_warnings)
   if(POSETWEEN_BUILD_TESTS)

@@ -149,7 +149,14 @@ template <class T> class pose_path {
   std::vector<vec3<W>> rotvec_;     // per segment: body rotation vector, turns included
   std::vector<twist<W>> screw_;     // per segment (screw motion): the twist, turns included
   detail::rotation_spline<W> rotation_;  // smooth only
+  std::vector<std::size_t> first_knot_;  // smooth: the rotation knot of each key
   detail::point_spline<W> pivot_;        // smooth only
+  /// The rotation spline's segment of spline time ts on path segment i.
+  std::size_t knot_segment(std::size_t i, W ts) const {
+    std::size_t j = first_knot_[i];
+    while (j + 1 < first_knot_[i + 1] && rotation_.knots[j + 1] <= ts) ++j;
+    return j;
+  }
 };
 
 namespace detail {
@@ -214,6 +221,7 @@ pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& 
   // Smooth: the rotation spline over the keys plus auxiliary knots that cut
   // segments of more than a half turn, and the pivot's spline over the keys.
   std::vector<W> knots{path.times_[0]};
+  path.first_knot_.push_back(0);
   std::vector<quat<W>> q{detail::widen<W>(keys[0].rotation)};
   std::vector<vec3<W>> pieces;
   std::vector<vec3<W>> pivots;
@@ -230,6 +238,7 @@ pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& 
       knots.push_back(j == parts ? path.times_[i + 1] : t0 + dt * W(j) / W(parts));
       q.push_back(j == parts ? detail::widen<W>(keys[i + 1].rotation) : qa * posetween::exp(r * (W(j) / W(parts))));
     }
+    path.first_knot_.push_back(knots.size() - 1);
   }
   path.rotation_.build(std::move(knots), std::move(q), pieces, options.ends, options.max_iterations,
                        W(512) * detail::eps<W>());
@@ -290,10 +299,10 @@ template <class T> rigid<T> pose_path<T>::at(detail::scalar_of<T> t) const {
   if (options_.kind == path_kind::linear) return linear_at(p);
   if (p.e == W(0)) return keys_[p.i];
   if (p.e == W(1)) return keys_[p.i + 1];
-  const W ts = times_[p.i] + (times_[p.i + 1] - times_[p.i]) * p.e;
-  const quat<W> r = rotation_.at(options_.ease.is_linear() ? W(t) : ts, false).rotation;
+  const W ts = options_.ease.is_linear() ? W(t) : times_[p.i] + (times_[p.i + 1] - times_[p.i]) * p.e;
+  const quat<W> r = rotation_.at(knot_segment(p.i, ts), ts, false).rotation;
   vec3<W> c;
-  pivot_.at(options_.ease.is_linear() ? W(t) : ts, c, nullptr, nullptr);
+  pivot_.at(p.i, ts, c, nullptr, nullptr);
   return {detail::narrow<T>(r), detail::cast<T>(c - r.rotate(detail::cast<W>(options_.pivot)))};
 }
 
@@ -309,9 +318,9 @@ template <class T> vec3<T> pose_path<T>::derivative(W t, int order, bool of_pivo
     const W ts = times_[p.i] + h * p.e;
     if (of_pivot) {
       vec3<W> pos;
-      pivot_.at(ts, pos, &rate, &accel);
+      pivot_.at(p.i, ts, pos, &rate, &accel);
     } else {
-      const auto s = rotation_.at(ts, true);
+      const auto s = rotation_.at(knot_segment(p.i, ts), ts, true);
       rate = s.rate;
       accel = s.acceleration;
     }

@@ -150,8 +150,10 @@ template <class W> struct rotation_spline {
   void build(std::vector<W> t, std::vector<quat<W>> keys, const std::vector<vec3<W>>& rotvec, end_condition ends,
              int max_iterations, W tolerance);
 
-  sample at(W t, bool derivatives) const {
-    const std::size_t i = segment_of(knots, t);
+  /// The rotation (and its world-frame rate and acceleration) at t.
+  sample at(W t, bool derivatives) const { return at(segment_of(knots, t), t, derivatives); }
+  /// The same on segment i (knots[i] <= t <= knots[i + 1]), found by the caller.
+  sample at(std::size_t i, W t, bool derivatives) const {
     const W s = t - knots[i];
     const vec3<W> r = ((c3[i] * s + c2[i]) * s + c1[i]) * s;
     sample out;
@@ -285,9 +287,8 @@ template <class W> struct point_spline {
     solve_block_tridiagonal(lower, diag, upper, v);
   }
 
-  /// Position, velocity and acceleration at t.
-  void at(W t, vec3<W>& pos, vec3<W>* vel, vec3<W>* acc) const {
-    const std::size_t i = segment_of(knots, t);
+  /// Position, velocity and acceleration at t on segment i (knots[i] <= t <= knots[i + 1]).
+  void at(std::size_t i, W t, vec3<W>& pos, vec3<W>* vel, vec3<W>* acc) const {
     const W h = knots[i + 1] - knots[i], s = t - knots[i];
     const vec3<W> slope = (p[i + 1] - p[i]) / h;
     const vec3<W> a2 = (slope * W(3) - v[i] * W(2) - v[i + 1]) / h;
