@@ -18,6 +18,13 @@ obj_scan scan_obj(const std::string& path) {
     const std::size_t i = line.find_first_not_of(" \t");
     if (i == std::string::npos || i + 1 >= line.size() || (line[i + 1] != ' ' && line[i + 1] != '\t')) continue;
     if (line[i] == 'f') ++out.faces;
+    if (line[i] == 'o' || line[i] == 'g') {
+      std::string name = line.substr(i + 2);
+      while (!name.empty() && (name.back() == '\r' || name.back() == ' ' || name.back() == '\t')) name.pop_back();
+      const std::size_t lead = name.find_first_not_of(" \t");
+      out.blocks.push_back({line[i], lead == std::string::npos ? std::string() : name.substr(lead),
+                            std::uint64_t(out.vertices.size())});
+    }
     if (line[i] != 'v') continue;
     const char* p = line.c_str() + i + 1;
     double c[3] = {0, 0, 0};

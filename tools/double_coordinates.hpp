@@ -12,11 +12,20 @@
 
 namespace tween {
 
+/// An 'o' (object) or 'g' (group) line of an OBJ file: its name and the
+/// number of 'v' lines before it.
+struct obj_block {
+  char kind = 'o';
+  std::string name;
+  std::uint64_t first_vertex = 0;
+};
+
 /// The 'v' lines of an OBJ file in double (NaN for an unreadable
-/// coordinate), and the number of its 'f' lines.
+/// coordinate), the number of its 'f' lines, and its 'o' and 'g' lines.
 struct obj_scan {
   std::vector<vec3d> vertices;
   std::uint64_t faces = 0;
+  std::vector<obj_block> blocks;
 };
 obj_scan scan_obj(const std::string& path);
 

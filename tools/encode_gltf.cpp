@@ -161,50 +161,53 @@ void encode_gltf_frame(std::string& out, bool binary, const gltf_layout& layout,
   b.encode(out, binary);
 }
 
-void encode_gltf_animation(std::string& out, bool binary, const gltf_layout& layout,
-                           const std::vector<vec3d>& local_positions, const std::vector<vec3d>& local_normals,
-                           const std::vector<std::vector<vec3d>>& displacements, const node_keys& keys) {
-  builder b;
+namespace {
+
+/// Node i's mesh (meshes[i]) and its morph targets.
+void add_animated_mesh(builder& b, const animated_node& a) {
   std::vector<vec3d> pos_buffer, nrm_buffer, disp_buffer;
-  b.add_mesh(layout, layout.take(local_positions, pos_buffer), layout.take(local_normals, nrm_buffer));
-  const bool morph = !displacements.empty();
-  for (const auto& d : displacements) {
-    const std::vector<vec3d>& displacement = layout.take(d, disp_buffer);
+  b.add_mesh(a.layout, a.layout.take(a.local_positions, pos_buffer), a.layout.take(a.local_normals, nrm_buffer));
+  tinygltf::Mesh& mesh = b.model.meshes.back();
+  if (!a.name.empty()) mesh.name = a.name;
+  for (const auto& d : a.displacements) {
+    const std::vector<vec3d>& displacement = a.layout.take(d, disp_buffer);
     const int target = b.add(floats(displacement), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
                              displacement.size(), TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);  // min/max required here too
-    b.model.meshes[0].primitives[0].targets.push_back({{"POSITION", target}});
-    b.model.meshes[0].weights.push_back(0.0);
+    mesh.primitives[0].targets.push_back({{"POSITION", target}});
+    mesh.weights.push_back(0.0);
   }
-  tinygltf::Node node;
-  node.name = "posetween";
-  node.mesh = 0;
-  node.translation = {keys.translations[0].x, keys.translations[0].y, keys.translations[0].z};
-  const auto& q0 = keys.rotations[0];
-  node.rotation = {q0.x, q0.y, q0.z, q0.w};
-  b.add_scene(node);
+}
 
-  std::vector<float> times, rotations, weights;
-  posetween::quat<double> previous = keys.rotations[0];
-  for (std::size_t k = 0; k < keys.times.size(); ++k) {
-    times.push_back(float(keys.times[k]));
+tinygltf::Node first_pose(const animated_node& a, int mesh) {
+  tinygltf::Node node;
+  node.name = a.name.empty() ? "posetween" : a.name;
+  node.mesh = mesh;
+  node.translation = {a.keys.translations[0].x, a.keys.translations[0].y, a.keys.translations[0].z};
+  const auto& q0 = a.keys.rotations[0];
+  node.rotation = {q0.x, q0.y, q0.z, q0.w};
+  return node;
+}
+
+/// The node's channels, keyed at the shared `input` times.
+void add_channels(builder& b, const animated_node& a, int node, int input, tinygltf::Animation& anim) {
+  std::vector<float> rotations, weights;
+  posetween::quat<double> previous = a.keys.rotations[0];
+  for (const auto& key : a.keys.rotations) {
     // Neighbouring keys in one hemisphere: engines that interpolate
     // components (Blender does) would otherwise swing through a long way.
-    posetween::quat<double> q = keys.rotations[k];
+    posetween::quat<double> q = key;
     if (dot(q, previous) < 0) q = -q;
     previous = q;
     rotations.insert(rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
   }
-  for (const double w : keys.weights) weights.push_back(float(w));
-  const std::size_t n = keys.times.size();
-  const int input = b.add(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, 0, true, 1);
-  const int tr = b.add(floats(keys.translations), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
+  for (const double w : a.keys.weights) weights.push_back(float(w));
+  const std::size_t n = a.keys.rotations.size();
+  const int tr = b.add(floats(a.keys.translations), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
   const int ro = b.add(rotations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, 0, false, 4);
   std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
-  if (morph)
+  if (!a.displacements.empty())
     channels.emplace_back(b.add(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, weights.size(), 0, false, 1),
                           "weights");
-  tinygltf::Animation anim;
-  anim.name = "posetween";
   for (const auto& [output, target] : channels) {
     tinygltf::AnimationSampler s;
     s.input = input;
@@ -213,10 +216,30 @@ void encode_gltf_animation(std::string& out, bool binary, const gltf_layout& lay
     anim.samplers.push_back(s);
     tinygltf::AnimationChannel c;
     c.sampler = int(anim.samplers.size() - 1);
-    c.target_node = 0;
+    c.target_node = node;
     c.target_path = target;
     anim.channels.push_back(c);
   }
+}
+
+}  // namespace
+
+void encode_gltf_animation(std::string& out, bool binary, const std::vector<animated_node>& nodes) {
+  builder b;
+  for (const auto& a : nodes) add_animated_mesh(b, a);
+  tinygltf::Scene scene;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    b.model.nodes.push_back(first_pose(nodes[i], int(i)));
+    scene.nodes.push_back(int(i));
+  }
+  b.model.scenes.push_back(scene);
+  b.model.defaultScene = 0;
+  std::vector<float> times;
+  for (const double t : nodes.front().keys.times) times.push_back(float(t));
+  const int input = b.add(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, times.size(), 0, true, 1);
+  tinygltf::Animation anim;
+  anim.name = "posetween";
+  for (std::size_t i = 0; i < nodes.size(); ++i) add_channels(b, nodes[i], int(i), input, anim);
   b.model.animations.push_back(anim);
   b.encode(out, binary);
 }

@@ -52,14 +52,21 @@ struct node_keys {
   std::vector<double> weights;
 };
 
-/// An animated glTF: the mesh stored once in the node's local frame
-/// (`local_positions`, `local_normals`), one node whose translation and
-/// rotation follow `keys` with LINEAR samplers; one morph target per entry
-/// of `displacements` (POSITION offsets in the local frame), whose weights
-/// follow keys.weights.
-void encode_gltf_animation(std::string& out, bool binary, const gltf_layout& layout,
-                           const std::vector<vec3d>& local_positions,
-                           const std::vector<vec3d>& local_normals,
-                           const std::vector<std::vector<vec3d>>& displacements, const node_keys& keys);
+/// One animated node of an animated glTF: its mesh stored once in the
+/// node's local frame, its keys (one per frame), and its morph targets
+/// (POSITION offsets in the local frame, one per entry of `displacements`,
+/// weighted by keys.weights).
+struct animated_node {
+  std::string name;
+  gltf_layout layout;
+  std::vector<vec3d> local_positions, local_normals;
+  std::vector<std::vector<vec3d>> displacements;
+  node_keys keys;  // times: the same for every node
+};
+
+/// An animated glTF: one mesh and one node per entry, each node's
+/// translation and rotation (and weights) following its keys with LINEAR
+/// samplers, all sharing one time accessor.
+void encode_gltf_animation(std::string& out, bool binary, const std::vector<animated_node>& nodes);
 
 }  // namespace tween

@@ -2,11 +2,14 @@
 // Matching, the second stage: each pose's vertices listed as START lists
 // its own, so that vertex i of every pose is the same point of the body.
 //
-// Takes: START's scene and another pose's. Gives: that pose's positions and
-// normals in START's vertex order. Today by index: the two must be the
-// same mesh (the same vertex count and the same faces in the same order);
-// anything else is an io_error naming the pose's file and the first
-// difference.
+// Takes: START's scene and parts, and another pose's. Pairs each START part
+// with a part of the pose (--match-parts: by name, by order, or by the
+// least total travel among parts of the same shape), checks that paired
+// parts are the same mesh (vertex count, and the same faces over their
+// vertices), and gives the pose's positions and normals in START's vertex
+// order, part by part. Refuses with an io_error naming the files (and the
+// parts) that differ; a pose of one part is matched by vertex index as a
+// whole.
 
 #include <string>
 #include <vector>
@@ -22,11 +25,29 @@ struct matched_pose {
   std::vector<vec3d> normals;  // empty, or one per vertex
 };
 
+enum class part_matching { automatic, name, order, nearest };
+
 /// START itself as the first key.
 matched_pose match_start(const scene& start, const std::string& start_path);
 
-/// `pose` matched to `start` by vertex index.
+/// `pose` matched to `start` by vertex index, as a whole.
 matched_pose match_by_index(const scene& start, const std::string& start_path, scene&& pose,
                             const std::string& pose_path);
+
+/// One side of a match: a file's scene and the parts chosen in it.
+struct scene_parts {
+  const scene& geometry;
+  const std::vector<part>& parts;
+  const std::string& path;
+};
+
+/// For each START part, the index of its partner among the pose's parts.
+/// `tolerance` (absolute rms) decides which parts have the same shape for
+/// `nearest`; `used` says which rule `automatic` chose ("name" or "order").
+std::vector<std::size_t> pair_parts(const scene_parts& start, const scene_parts& pose, part_matching how,
+                                    double tolerance, std::string& used);
+
+/// The pose's geometry in START's vertex order, through the pairs.
+matched_pose match_parts(const scene_parts& start, const scene_parts& pose, const std::vector<std::size_t>& pairs);
 
 }  // namespace tween

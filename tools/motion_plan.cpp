@@ -3,24 +3,33 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
 #include "console.hpp"
 
 namespace tween {
 namespace {
 
-double bbox_diagonal(const std::vector<vec3d>& p) {
-  vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (const auto& v : p) {
-    lo = glm::min(lo, v);
-    hi = glm::max(hi, v);
-  }
-  return posetween::detail::norm(hi - lo);
+std::vector<vec3d> gather(const std::vector<vec3d>& all, const std::vector<std::uint32_t>& index) {
+  std::vector<vec3d> out;
+  out.reserve(index.size());
+  for (const std::uint32_t i : index) out.push_back(all[i]);
+  return out;
 }
 
 vec3d centroid(const std::vector<vec3d>& p) {
   vec3d sum(0);
   for (const auto& v : p) sum += v;
   return sum / double(p.size());
+}
+
+/// The rms distance between x(a) and b.
+double rms_under(const rigidd& x, const std::vector<vec3d>& a, const std::vector<vec3d>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const vec3d d = x.apply(a[i]) - b[i];
+    s += posetween::detail::dot(d, d);
+  }
+  return a.empty() ? 0 : std::sqrt(s / double(a.size()));
 }
 
 /// The warnings a fit that succeeded may still deserve.
@@ -40,83 +49,152 @@ void warn_about(const posetween::fit_result<double>& fit, const std::string& pre
 
 }  // namespace
 
-motion_plan::motion_plan(const mesh& start, std::vector<matched_pose> keys, const plan_settings& settings,
-                         std::vector<std::string>& warnings)
-    : start_(start), ease_(settings.ease) {
+motion_plan::motion_plan(const mesh& start, std::vector<part> parts, std::vector<matched_pose> keys,
+                         const plan_settings& settings, std::vector<std::string>& warnings)
+    : start_(start), parts_(std::move(parts)), ease_(settings.ease) {
   diagonal_ = bbox_diagonal(start.positions);
   relative_tolerance_ = settings.tolerance;
   tolerance_ = settings.tolerance * diagonal_;
-  pivot_ = settings.pivot ? *settings.pivot : centroid(start.positions);
-  local_.resize(start.positions.size());
-  for (std::size_t i = 0; i < local_.size(); ++i) local_[i] = start.positions[i] - pivot_;
-  for (std::size_t j = 0; j < keys.size(); ++j) {
-    plan_key k;
-    k.path = keys[j].path;
-    k.frame = settings.key_frames[j];
-    k.positions = std::move(keys[j].positions);
-    k.normals = std::move(keys[j].normals);
-    keys_.push_back(std::move(k));
-  }
-  fit_keys(warnings);
-  build_path(settings);
+  for (std::size_t j = 0; j < keys.size(); ++j)
+    keys_.push_back({keys[j].path, settings.key_frames[j], std::move(keys[j].positions), std::move(keys[j].normals)});
+  fit_parts(warnings);
+  group_parts();
+  for (body& b : bodies_) make_body(b, settings);
 }
 
-void motion_plan::fit_keys(std::vector<std::string>& warnings) {
+void motion_plan::fit_parts(std::vector<std::string>& warnings) {
+  part_fits_.assign(parts_.size(), std::vector<posetween::fit_result<double>>(keys_.size()));
   const std::string& start_path = keys_[0].path;
-  keys_[0].fit.status = posetween::fit_status::ok;
-  keys_[0].fit.transform = rigidd::identity();
-  keys_[0].fit.rms = keys_[0].fit.max_error = 0;
-  keys_[0].residual.assign(start_.positions.size(), vec3d(0));
-  for (std::size_t j = 1; j < keys_.size(); ++j) {
-    plan_key& k = keys_[j];
-    k.fit = posetween::fit_rigid(start_.positions, k.positions);
-    const auto& fit = k.fit;
-    if (fit.status != posetween::fit_status::ok && fit.status != posetween::fit_status::degenerate)
-      throw run_error(start_path + " -> " + k.path + ": cannot fit: " + posetween::to_string(fit.status));
-    warn_about(fit, keys_.size() > 2 ? k.path + ": " : std::string(), warnings);
-    // d = X^-1(key) - START, computed about the pivot as R^T (key - X(c)) - (p - c).
-    const posetween::mat3<double> rt = glm::transpose(fit.transform.rotation.matrix());
-    const vec3d xc = fit.transform.apply(pivot_);
-    k.residual.resize(local_.size());
-    for (std::size_t i = 0; i < local_.size(); ++i) {
-      k.residual[i] = rt * (k.positions[i] - xc) - local_[i];
-      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(k.residual[i]));
+  for (std::size_t p = 0; p < parts_.size(); ++p) {
+    const std::vector<vec3d> from = gather(start_.positions, parts_[p].vertices);
+    auto& fits = part_fits_[p];
+    fits[0].status = posetween::fit_status::ok;
+    fits[0].rms = fits[0].max_error = 0;
+    for (std::size_t j = 1; j < keys_.size(); ++j) {
+      const std::vector<vec3d> to = gather(keys_[j].positions, parts_[p].vertices);
+      fits[j] = posetween::fit_rigid(from, to);
+      const auto& fit = fits[j];
+      const std::string who = parts_.size() > 1 ? "part '" + parts_[p].name + "' of " : std::string();
+      if (fit.status != posetween::fit_status::ok && fit.status != posetween::fit_status::degenerate)
+        throw run_error(start_path + " -> " + keys_[j].path + ": cannot fit " + who + "the pose: " +
+                        posetween::to_string(fit.status));
+      if (from == to) {  // a part that does not move stays still, to the last bit
+        fits[j].transform = rigidd::identity();
+        fits[j].rms = fits[j].max_error = 0;
+      }
+      if (parts_.size() == 1)
+        warn_about(fit, keys_.size() > 2 ? keys_[j].path + ": " : std::string(), warnings);
+      else if (fit.status == posetween::fit_status::ok && fit.uniqueness < 1e-6)
+        warn_about(fit, keys_[j].path + ": part '" + parts_[p].name + "': ", warnings);
     }
   }
 }
 
-void motion_plan::check_rigidity() const {
-  for (std::size_t j = 1; j < keys_.size(); ++j) {
-    const auto& fit = keys_[j].fit;
-    if (fit.rms > tolerance_)
-      throw run_error(keys_[j].path + ": not a rigid motion of " + keys_[0].path + ": rms " + fmt(fit.rms) +
-                      " exceeds the tolerance " + fmt(tolerance_) + " (" + fmt(relative_tolerance_) +
-                      " of the bounding-box diagonal " + fmt(diagonal_) +
-                      "); the poses are different shapes or list their vertices in different orders (--tolerance to relax)");
+void motion_plan::group_parts() {
+  body_of_.assign(parts_.size(), 0);
+  std::vector<std::vector<vec3d>> start_of(parts_.size());
+  for (std::size_t p = 0; p < parts_.size(); ++p) start_of[p] = gather(start_.positions, parts_[p].vertices);
+  // Part p joins the body of part r when r's motion carries p through
+  // every key within the tolerance, and (unless p's own rotation is
+  // undetermined) p's motion carries r too.
+  auto agree = [&](std::size_t p, std::size_t r) {
+    for (std::size_t j = 1; j < keys_.size(); ++j) {
+      const auto& fr = part_fits_[r][j];
+      const auto& fp = part_fits_[p][j];
+      if (rms_under(fr.transform, start_of[p], gather(keys_[j].positions, parts_[p].vertices)) > tolerance_) return false;
+      if (fp.status == posetween::fit_status::ok &&
+          rms_under(fp.transform, start_of[r], gather(keys_[j].positions, parts_[r].vertices)) > tolerance_)
+        return false;
+    }
+    return true;
+  };
+  std::vector<std::size_t> representative;
+  for (std::size_t p = 0; p < parts_.size(); ++p) {
+    std::size_t b = 0;
+    while (b < representative.size() && !agree(p, representative[b])) ++b;
+    if (b == representative.size()) {
+      representative.push_back(p);
+      bodies_.emplace_back();
+    }
+    body_of_[p] = b;
+    bodies_[b].parts.push_back(p);
+  }
+  for (body& b : bodies_) {
+    for (const std::size_t p : b.parts) b.vertices.insert(b.vertices.end(), parts_[p].vertices.begin(), parts_[p].vertices.end());
+    std::sort(b.vertices.begin(), b.vertices.end());
+    b.name = parts_[b.parts[0]].name;
+    if (b.parts.size() > 1) b.name += " (+" + std::to_string(b.parts.size() - 1) + " parts)";
   }
 }
 
-void motion_plan::build_path(const plan_settings& settings) {
+void motion_plan::make_body(body& b, const plan_settings& settings) {
+  const std::vector<vec3d> from = gather(start_.positions, b.vertices);
+  b.pivot = settings.pivot ? *settings.pivot : centroid(from);
+  b.local.resize(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) b.local[i] = from[i] - b.pivot;
+  b.keys.resize(keys_.size());
+  b.keys[0].fit = part_fits_[b.parts[0]][0];
+  b.keys[0].fit.transform = rigidd::identity();
+  b.keys[0].residual.assign(from.size(), vec3d(0));
+  b.still = true;
+  for (std::size_t j = 1; j < keys_.size(); ++j) {
+    key_fit& k = b.keys[j];
+    const std::vector<vec3d> to = gather(keys_[j].positions, b.vertices);
+    const bool one_part = b.parts.size() == 1;
+    k.fit = one_part ? part_fits_[b.parts[0]][j] : posetween::fit_rigid(from, to);
+    if (!one_part && from == to) {
+      k.fit.transform = rigidd::identity();
+      k.fit.rms = k.fit.max_error = 0;
+    }
+    b.still = b.still && from == to;
+    // d = X^-1(key) - START, computed about the pivot as R^T (key - X(c)) - (p - c).
+    const posetween::mat3<double> rt = glm::transpose(k.fit.transform.rotation.matrix());
+    const vec3d xc = k.fit.transform.apply(b.pivot);
+    k.residual.resize(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      k.residual[i] = rt * (to[i] - xc) - b.local[i];
+      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(k.residual[i]));
+    }
+  }
   std::vector<rigidd> poses;
   std::vector<double> times;
-  for (const auto& k : keys_) {
-    poses.push_back(k.fit.transform);
-    times.push_back(double(k.frame));
+  for (std::size_t j = 0; j < keys_.size(); ++j) {
+    poses.push_back(b.keys[j].fit.transform);
+    times.push_back(double(keys_[j].frame));
   }
   posetween::path_options<double> o;
   o.kind = settings.interp;
   o.segment_motion = settings.motion;
-  o.pivot = pivot_;
+  o.pivot = b.pivot;
   o.ends = settings.ends;
   o.ease = settings.ease;
   o.turns = settings.turns;
-  path_ = posetween::make_path(poses, times, o);
-  if (!path_) {
-    const std::string why = path_.status() == posetween::path_status::undefined_turn_axis
+  b.path = posetween::make_path(poses, times, o);
+  if (!b.path) {
+    const std::string who = bodies_.size() > 1 ? " (" + b.name + ")" : std::string();
+    const std::string why = b.path.status() == posetween::path_status::undefined_turn_axis
                                 ? "--turns asks for extra turns on a segment whose poses do not rotate (no axis to turn about)"
-                                : std::string("cannot build the path: ") + posetween::to_string(path_.status());
-    throw run_error(keys_.front().path + " ... " + keys_.back().path + ": " + why);
+                                : std::string("cannot build the path: ") + posetween::to_string(b.path.status());
+    throw run_error(keys_.front().path + " ... " + keys_.back().path + who + ": " + why);
   }
+}
+
+void motion_plan::check_rigidity() const {
+  for (std::size_t j = 1; j < keys_.size(); ++j)
+    for (std::size_t p = 0; p < parts_.size(); ++p) {
+      const auto& fit = part_fits_[p][j];
+      if (!(fit.rms > tolerance_)) continue;
+      const std::string what = parts_.size() > 1 ? ": part '" + parts_[p].name + "' is not a rigid motion of its match in "
+                                                 : ": not a rigid motion of ";
+      throw run_error(keys_[j].path + what + keys_[0].path + ": rms " + fmt(fit.rms) + " exceeds the tolerance " +
+                      fmt(tolerance_) + " (" + fmt(relative_tolerance_) + " of the bounding-box diagonal " +
+                      fmt(diagonal_) +
+                      "); the poses are different shapes or list their vertices in different orders (--tolerance to relax)");
+    }
+}
+
+rigidd motion_plan::pose(std::size_t b, long k) const {
+  return bodies_[b].still ? rigidd::identity() : bodies_[b].path.at(double(k));
 }
 
 motion_plan::place motion_plan::locate(long k) const {
@@ -132,6 +210,30 @@ motion_plan::place motion_plan::locate(long k) const {
   return p;
 }
 
+void motion_plan::body_frame(const body& b, const place& p, long k, std::vector<vec3d>& pos,
+                             std::vector<vec3d>& nrm) const {
+  const std::size_t n = b.vertices.size();
+  if (b.still) {
+    for (const std::uint32_t v : b.vertices) pos[v] = start_.positions[v];
+    for (const std::uint32_t v : b.vertices)
+      if (v < nrm.size()) nrm[v] = start_.normals[v];
+    return;
+  }
+  const rigidd x = b.path.at(double(k));
+  const posetween::mat3<double> r = x.rotation.matrix();
+  const vec3d center = x.apply(b.pivot);
+  const std::vector<vec3d>& d0 = b.keys[p.segment].residual;
+  const std::vector<vec3d>& d1 = b.keys[p.segment + 1].residual;
+  const double e = p.e;
+  if (p.segment == 0) {  // d0 = 0
+    for (std::size_t i = 0; i < n; ++i) pos[b.vertices[i]] = r * (b.local[i] + d1[i] * e) + center;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) pos[b.vertices[i]] = r * (b.local[i] + (d0[i] * (1 - e) + d1[i] * e)) + center;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (b.vertices[i] < nrm.size()) nrm[b.vertices[i]] = r * start_.normals[b.vertices[i]];
+}
+
 void motion_plan::frame(long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const {
   const place p = locate(k);
   if (p.key) {
@@ -141,36 +243,28 @@ void motion_plan::frame(long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm
       if (key.normals.size() == start_.normals.size()) {
         nrm = key.normals;
       } else {
-        const auto r = key.fit.transform.rotation.matrix();
         nrm.resize(start_.normals.size());
-        for (std::size_t i = 0; i < nrm.size(); ++i) nrm[i] = r * start_.normals[i];
+        for (const body& b : bodies_) {
+          const auto r = b.keys[*p.key].fit.transform.rotation.matrix();
+          for (const std::uint32_t v : b.vertices) nrm[v] = r * start_.normals[v];
+        }
       }
     }
     return;
   }
-  const rigidd x = pose(k);
-  const posetween::mat3<double> r = x.rotation.matrix();
-  const vec3d center = x.apply(pivot_);
-  const std::vector<vec3d>& d0 = keys_[p.segment].residual;
-  const std::vector<vec3d>& d1 = keys_[p.segment + 1].residual;
-  const double e = p.e;
-  pos.resize(local_.size());
-  if (p.segment == 0) {  // d0 = 0
-    for (std::size_t i = 0; i < local_.size(); ++i) pos[i] = r * (local_[i] + d1[i] * e) + center;
-  } else {
-    for (std::size_t i = 0; i < local_.size(); ++i) pos[i] = r * (local_[i] + (d0[i] * (1 - e) + d1[i] * e)) + center;
-  }
+  pos.resize(start_.positions.size());
   nrm.resize(start_.normals.size());
-  for (std::size_t i = 0; i < nrm.size(); ++i) nrm[i] = r * start_.normals[i];
+  for (const body& b : bodies_) body_frame(b, p, k, pos, nrm);
 }
 
-std::vector<std::vector<vec3d>> motion_plan::morph_targets() const {
+std::vector<std::vector<vec3d>> motion_plan::morph_targets(std::size_t b) const {
+  const body& bd = bodies_[b];
   double largest = 0;
-  for (const auto& k : keys_) largest = std::max(largest, k.largest_residual);
+  for (const auto& k : bd.keys) largest = std::max(largest, k.largest_residual);
   // A residual below float resolution needs no morph target.
   if (!(largest > 1e-7 * diagonal_)) return {};
   std::vector<std::vector<vec3d>> targets;
-  for (std::size_t j = 1; j < keys_.size(); ++j) targets.push_back(keys_[j].residual);
+  for (std::size_t j = 1; j < bd.keys.size(); ++j) targets.push_back(bd.keys[j].residual);
   return targets;
 }
 

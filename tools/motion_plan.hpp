@@ -1,19 +1,21 @@
 #pragma once
 // The motion plan, the third stage: what moves how, frame by frame.
 //
-// Takes: START's mesh, the key poses matched to it (key 0 is START itself),
-// the frame of each key and how to move between them. Fits every key
-// against START (Horn's least squares, posetween::fit_rigid), builds the
-// path through the fitted poses (posetween::make_path), and gives, for any
-// frame: the body's pose, every vertex position and normal. The fit's
-// residual rides with the body: with d_j = X_j^-1(key j) - START at each
-// vertex (key j pulled back into START's frame), a frame between keys i and
-// i+1 at eased fraction e is X(t)(p + (1 - e) d_i + e d_{i+1}); a key frame
-// is that key's own vertices, exactly. An animated glTF reproduces this
-// with one morph target d_j per key after the first.
-// Refuses (run_error, naming the files): a key that cannot be fitted, a
-// path that cannot be built; and, in check_rigidity, a key whose rms
-// exceeds the tolerance (not a rigid motion of START).
+// Takes: START's mesh and parts, the key poses matched to it (key 0 is
+// START itself), the frame of each key and how to move between them. Fits
+// every part against START at every key (Horn's least squares,
+// posetween::fit_rigid), gathers parts whose motions agree within the
+// tolerance into rigid bodies (so that a sub-assembly never drifts apart),
+// builds one path per body (posetween::make_path) about its own pivot, and
+// gives, for any frame, each body's pose and every vertex position and
+// normal. A body whose keys all equal START stays still, to the last bit.
+// The fit's residual rides with the body: with d_j = X_j^-1(key j) - START
+// at each vertex (key j pulled back into START's frame), a frame between
+// keys i and i+1 at eased fraction e is X(t)(p + (1 - e) d_i + e d_{i+1});
+// a key frame is that key's own vertices, exactly.
+// Refuses (run_error, naming the files and parts): a key that cannot be
+// fitted, a path that cannot be built; and, in check_rigidity, a part whose
+// rms exceeds the tolerance (not a rigid motion of START).
 
 #include <optional>
 #include <string>
@@ -29,7 +31,7 @@ namespace tween {
 
 using rigidd = posetween::rigidd;
 
-/// How the plan moves the body between its keys.
+/// How the plan moves the bodies between their keys.
 struct plan_settings {
   long frames = 2;                   ///< N: frame k is at time k
   std::vector<long> key_frames;      ///< the frame of each key: 0, ..., N - 1
@@ -38,45 +40,64 @@ struct plan_settings {
   posetween::end_condition ends = posetween::end_condition::chord;
   posetween::easingd ease = posetween::easingd::linear();
   std::vector<int> turns;            ///< per segment, or empty
-  std::optional<vec3d> pivot;        ///< nothing: the centroid of START's vertices
+  std::optional<vec3d> pivot;        ///< nothing: the centroid of each body's START vertices
   double tolerance = 1e-4;           ///< largest rms, relative to START's bounding-box diagonal
 };
 
-/// One key pose, fitted against START.
+/// One key pose of the whole scene.
 struct plan_key {
   std::string path;
   long frame = 0;
+  std::vector<vec3d> positions, normals;  // in START's vertex order
+};
+
+/// A fit of one part or body at one key, and the residual it leaves.
+struct key_fit {
   posetween::fit_result<double> fit;  // START -> this key
-  std::vector<vec3d> positions, normals;
-  std::vector<vec3d> residual;        // d = X^-1(key) - START, in START's frame
+  std::vector<vec3d> residual;        // d = X^-1(key) - START, in START's frame, per vertex of the body
   double largest_residual = 0;
+};
+
+/// Parts that move as one rigid body.
+struct body {
+  std::string name;
+  std::vector<std::size_t> parts;          // indices into the plan's parts
+  std::vector<std::uint32_t> vertices;     // into START's geometry, ascending
+  vec3d pivot{0};
+  std::vector<vec3d> local;                // START vertex - pivot
+  std::vector<key_fit> keys;               // one per key; key 0 is the identity
+  bool still = false;                      // every key equals START
+  posetween::pose_path<double> path;
 };
 
 class motion_plan {
  public:
   /// Builds the plan; warnings about barely determined fits go to `warnings`.
-  motion_plan(const mesh& start, std::vector<matched_pose> keys, const plan_settings& settings,
-              std::vector<std::string>& warnings);
+  motion_plan(const mesh& start, std::vector<part> parts, std::vector<matched_pose> keys,
+              const plan_settings& settings, std::vector<std::string>& warnings);
 
   const std::vector<plan_key>& keys() const { return keys_; }
-  /// Throws run_error for the first key whose rms exceeds the tolerance.
+  const std::vector<part>& parts() const { return parts_; }
+  const std::vector<body>& bodies() const { return bodies_; }
+  /// The fit of part p at key j (its own, before grouping).
+  const posetween::fit_result<double>& part_fit(std::size_t p, std::size_t j) const { return part_fits_[p][j]; }
+  /// The body that part p moves with.
+  std::size_t body_of(std::size_t p) const { return body_of_[p]; }
+  /// Throws run_error for the first part whose rms exceeds the tolerance.
   void check_rigidity() const;
-  const vec3d& pivot() const { return pivot_; }
   double diagonal() const { return diagonal_; }
   /// The absolute rms tolerance (settings.tolerance times the diagonal).
   double tolerance() const { return tolerance_; }
 
-  /// The body's pose at frame k (START's coordinates to the world).
-  rigidd pose(long k) const { return path_.at(double(k)); }
+  /// Body b's pose at frame k (START's coordinates to the world).
+  rigidd pose(std::size_t b, long k) const;
   /// Positions and normals of every vertex at frame k.
   void frame(long k, std::vector<vec3d>& positions, std::vector<vec3d>& normals) const;
 
-  /// For glTF: START's vertices relative to the pivot (the mesh of the
-  /// animated node), the morph targets (one residual per key after the
-  /// first; none when every residual is below float resolution) and their
-  /// weights at frame k.
-  const std::vector<vec3d>& local() const { return local_; }
-  std::vector<std::vector<vec3d>> morph_targets() const;
+  /// For glTF: the morph targets of body b (one residual per key after the
+  /// first, per vertex of the body; none when every residual of the body
+  /// is below float resolution) and their weights at frame k.
+  std::vector<std::vector<vec3d>> morph_targets(std::size_t b) const;
   void morph_weights(long k, std::vector<double>& weights) const;
 
  private:
@@ -87,16 +108,19 @@ class motion_plan {
     std::optional<std::size_t> key;
   };
   place locate(long k) const;
-  void fit_keys(std::vector<std::string>& warnings);
-  void build_path(const plan_settings& settings);
+  void fit_parts(std::vector<std::string>& warnings);
+  void group_parts();
+  void make_body(body& b, const plan_settings& settings);
+  void body_frame(const body& b, const place& p, long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const;
 
   const mesh& start_;
+  std::vector<part> parts_;
   std::vector<plan_key> keys_;
   posetween::easingd ease_;
-  vec3d pivot_{0};
   double diagonal_ = 0, tolerance_ = 0, relative_tolerance_ = 0;
-  std::vector<vec3d> local_;  // p - pivot
-  posetween::pose_path<double> path_;
+  std::vector<std::vector<posetween::fit_result<double>>> part_fits_;  // [part][key]
+  std::vector<std::size_t> body_of_;
+  std::vector<body> bodies_;
 };
 
 }  // namespace tween

@@ -116,15 +116,23 @@ class scene_builder {
  public:
   scene_builder(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
 
-  void visit(int index, const glm::dmat4& parent) {
+  void visit(int index, int parent_index, const glm::dmat4& parent) {
     if (index < 0 || std::size_t(index) >= model_.nodes.size()) fail(path_, "a scene refers to a missing node");
     if (std::find(visiting_.begin(), visiting_.end(), index) != visiting_.end())
       fail(path_, "its node hierarchy has a cycle");
     visiting_.push_back(index);
     const auto& node = model_.nodes[std::size_t(index)];
-    const glm::dmat4 world = parent * local_matrix(node);
-    if (node.mesh >= 0) add_mesh_node(node, world);
-    for (const int child : node.children) visit(child, world);
+    const glm::dmat4 local = local_matrix(node);
+    const glm::dmat4 world = parent * local;
+    if (out_.nodes.size() < model_.nodes.size()) out_.nodes.resize(model_.nodes.size());
+    scene_node& info = out_.nodes[std::size_t(index)];
+    info.name = node.name;
+    info.parent = parent_index;
+    info.mesh = node.mesh;
+    info.local = local;
+    info.world = world;
+    if (node.mesh >= 0) add_mesh_node(index, node, world);
+    for (const int child : node.children) visit(child, index, world);
     visiting_.pop_back();
   }
 
@@ -137,17 +145,17 @@ class scene_builder {
   }
 
  private:
-  void add_mesh_node(const tinygltf::Node& node, const glm::dmat4& world) {
+  void add_mesh_node(int index, const tinygltf::Node& node, const glm::dmat4& world) {
     if (std::size_t(node.mesh) >= model_.meshes.size()) fail(path_, "a node refers to a missing mesh");
     const auto& m = model_.meshes[std::size_t(node.mesh)];
     part p;
     p.name = node.name.empty() ? m.name : node.name;
-    p.first_vertex = std::uint32_t(out_.geometry.positions.size());
-    p.first_face = std::uint32_t(out_.geometry.face_sizes.size());
+    p.node = index;
+    const std::size_t v0 = out_.geometry.positions.size(), f0 = out_.geometry.face_sizes.size();
     for (const auto& prim : m.primitives) add_primitive(prim, world);
-    p.vertex_count = std::uint32_t(out_.geometry.positions.size()) - p.first_vertex;
-    p.face_count = std::uint32_t(out_.geometry.face_sizes.size()) - p.first_face;
-    if (p.vertex_count) out_.parts.push_back(p);
+    for (std::size_t v = v0; v < out_.geometry.positions.size(); ++v) p.vertices.push_back(std::uint32_t(v));
+    for (std::size_t f = f0; f < out_.geometry.face_sizes.size(); ++f) p.faces.push_back(std::uint32_t(f));
+    if (!p.vertices.empty()) out_.parts.push_back(std::move(p));
   }
 
   void add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& world) {
@@ -227,7 +235,7 @@ scene read_gltf(const std::string& path) {
   const int scene_index =
       model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
   scene_builder b(path, model);
-  for (const int root : model.scenes[std::size_t(scene_index)].nodes) b.visit(root, glm::dmat4(1.0));
+  for (const int root : model.scenes[std::size_t(scene_index)].nodes) b.visit(root, -1, glm::dmat4(1.0));
   return b.finish();
 }
 

@@ -4,6 +4,7 @@
 // duplicates the vertices of faces it cannot add to its halfedge structure
 // (non-manifold or inconsistently oriented).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -182,6 +183,46 @@ void restore_double_precision(const std::string& path, mesh_format format, promi
   m.positions = std::move(exact);
 }
 
+/// The parts of an OBJ file: its 'o' blocks, else its 'g' groups, each the
+/// vertices listed after its line (vertices before the first block form a
+/// part named after the file), each face in the part of its vertices. A
+/// file whose faces join vertices of different blocks is one part.
+std::vector<part> obj_parts(const std::string& path, const obj_scan& scan, const mesh& m,
+                            std::vector<std::string>& warnings) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  const bool objects = std::any_of(scan.blocks.begin(), scan.blocks.end(), [](const obj_block& b) { return b.kind == 'o'; });
+  std::vector<obj_block> blocks;
+  for (const auto& b : scan.blocks)
+    if (b.kind == (objects ? 'o' : 'g')) blocks.push_back(b);
+  if (blocks.empty() || m.positions.size() != scan.vertices.size()) return {whole_part(m, stem)};
+  std::vector<part> parts;
+  std::vector<std::uint32_t> owner(m.positions.size());
+  if (blocks.front().first_vertex > 0) blocks.insert(blocks.begin(), obj_block{'o', stem, 0});
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const std::uint64_t end = b + 1 < blocks.size() ? blocks[b + 1].first_vertex : m.positions.size();
+    if (end <= blocks[b].first_vertex) continue;  // an empty block (a group that only switches material)
+    part p;
+    p.name = blocks[b].name.empty() ? stem + " " + std::to_string(parts.size()) : blocks[b].name;
+    for (std::uint64_t v = blocks[b].first_vertex; v < end; ++v) {
+      p.vertices.push_back(std::uint32_t(v));
+      owner[v] = std::uint32_t(parts.size());
+    }
+    parts.push_back(std::move(p));
+  }
+  const auto offsets = face_offsets(m);
+  for (std::size_t f = 0; f < m.face_sizes.size(); ++f) {
+    const std::uint32_t o = owner[m.face_indices[offsets[f]]];
+    for (std::size_t k = offsets[f]; k < offsets[f + 1]; ++k)
+      if (owner[m.face_indices[k]] != o) {
+        warnings.push_back("a face joins vertices of different " + std::string(objects ? "'o' objects" : "'g' groups") +
+                           ": read as one part");
+        return {whole_part(m, stem)};
+      }
+    parts[o].faces.push_back(std::uint32_t(f));
+  }
+  return parts;
+}
+
 }  // namespace
 
 scene read_openmesh(const std::string& path, mesh_format format, std::uint64_t size) {
@@ -197,12 +238,11 @@ scene read_openmesh(const std::string& path, mesh_format format, std::uint64_t s
     out.warnings.push_back(std::to_string(vm.duplicates) +
                            " vertices of non-manifold or inconsistently oriented faces were merged back");
   check_counts(path, format, promised, out.geometry, out.warnings);
+  if (format == mesh_format::obj)
+    out.parts = obj_parts(path, promised.obj, out.geometry, out.warnings);
+  else
+    out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
   restore_double_precision(path, format, promised, out.geometry);
-  part whole;
-  whole.name = std::filesystem::path(path).stem().string();
-  whole.vertex_count = std::uint32_t(out.geometry.positions.size());
-  whole.face_count = std::uint32_t(out.geometry.face_sizes.size());
-  out.parts.push_back(whole);
   return out;
 }
 

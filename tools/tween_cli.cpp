@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -25,6 +26,7 @@
 #include "console.hpp"
 #include "match.hpp"
 #include "motion_plan.hpp"
+#include "parts.hpp"
 #include "read_scene.hpp"
 #include "write_frames.hpp"
 
@@ -54,6 +56,8 @@ struct settings {
   std::string key_frames;
   std::string ease = "linear";
   std::string turns;
+  std::string parts = "auto";
+  std::string match_parts = "auto";
 };
 
 vec3d parse_point(const std::string& s) {
@@ -214,46 +218,87 @@ output_spec output_spec_of(const settings& s) {
   return o;
 }
 
-/// Reads START and every other pose, matched to START.
-std::vector<matched_pose> read_poses(const settings& s, scene& start, messages& say) {
+/// START's scene and parts, and every pose matched to START.
+struct poses {
+  scene start;
+  std::vector<part> parts;
   std::vector<matched_pose> keys;
+};
+
+poses read_poses(const settings& s, messages& say) {
+  const parts_mode mode = s.parts == "whole" ? parts_mode::whole
+                          : s.parts == "components" ? parts_mode::components : parts_mode::automatic;
+  const part_matching how = s.match_parts == "name"      ? part_matching::name
+                            : s.match_parts == "order"   ? part_matching::order
+                            : s.match_parts == "nearest" ? part_matching::nearest : part_matching::automatic;
+  poses out;
+  std::string used;
   for (std::size_t i = 0; i < s.inputs.size(); ++i) {
     scene pose = read_scene(s.inputs[i]);
     for (const auto& w : pose.warnings) say.warn(s.inputs[i] + ": " + w);
+    const std::string stem = std::filesystem::path(s.inputs[i]).stem().string();
     if (i == 0) {
-      start = std::move(pose);
-      keys.push_back(match_start(start, s.inputs[0]));
+      out.start = std::move(pose);
+      out.parts = parts_of(out.start, mode, stem);
+      out.keys.push_back(match_start(out.start, s.inputs[0]));
+    } else if (out.parts.size() == 1 && mode != parts_mode::components) {
+      out.keys.push_back(match_by_index(out.start, s.inputs[0], std::move(pose), s.inputs[i]));
     } else {
-      keys.push_back(match_by_index(start, s.inputs[0], std::move(pose), s.inputs[i]));
+      const std::vector<part> parts = parts_of(pose, mode, stem);
+      const double tolerance = s.tolerance * bbox_diagonal(out.start.geometry.positions);
+      const scene_parts a{out.start, out.parts, s.inputs[0]}, b{pose, parts, s.inputs[i]};
+      out.keys.push_back(match_parts(a, b, pair_parts(a, b, how, tolerance, used)));
     }
   }
-  return keys;
+  if (out.parts.size() > 1)
+    say.info(std::to_string(out.parts.size()) + " parts" +
+             (s.inputs.size() > 1 && !used.empty() ? ", matched by " + used : s.match_parts == "auto" ? "" : ", matched by " + s.match_parts));
+  return out;
 }
 
+nlohmann::json pose_json(const rigidd& x) {
+  return {{"rotation", {x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w}},
+          {"translation", {x.translation.x, x.translation.y, x.translation.z}}};
+}
+
+/// One line per key: the motion of the body, or a summary of the parts'.
 void describe_fits(const motion_plan& plan, std::size_t vertices, const messages& say) {
-  for (std::size_t j = 1; j < plan.keys().size(); ++j) {
-    const plan_key& k = plan.keys()[j];
-    const rigidd& x = k.fit.transform;
+  const auto& keys = plan.keys();
+  for (std::size_t j = 1; j < keys.size(); ++j) {
+    const std::string head = keys[0].path + " -> " + keys[j].path + ": ";
+    if (plan.bodies().size() > 1 || plan.parts().size() > 1) {
+      double worst = 0;
+      std::size_t still = 0;
+      for (std::size_t p = 0; p < plan.parts().size(); ++p) worst = std::max(worst, plan.part_fit(p, j).rms);
+      for (const body& b : plan.bodies()) still += b.still ? 1 : 0;
+      say.info(head + std::to_string(plan.parts().size()) + " parts (" + std::to_string(vertices) + " vertices) in " +
+               std::to_string(plan.bodies().size()) + " rigid bodies, " + std::to_string(still) +
+               " of them still; largest part rms " + fmt(worst, 3) + " (tolerance " + fmt(plan.tolerance(), 3) + ")");
+      continue;
+    }
+    const auto& fit = plan.bodies()[0].keys[j].fit;
+    const rigidd& x = fit.transform;
     const auto axis = x.rotation.axis();
-    say.info(plan.keys()[0].path + " -> " + k.path + ": " + std::to_string(vertices) + " vertices, rotation " +
-             fmt(x.rotation.angle() * 180 / M_PI, 5) + " deg about (" + fmt(axis.x, 4) + ", " + fmt(axis.y, 4) + ", " +
-             fmt(axis.z, 4) + "), translation (" + fmt(x.translation.x) + ", " + fmt(x.translation.y) + ", " +
-             fmt(x.translation.z) + "), rms " + fmt(k.fit.rms, 3) + " (tolerance " + fmt(plan.tolerance(), 3) + ")");
+    say.info(head + std::to_string(vertices) + " vertices, rotation " + fmt(x.rotation.angle() * 180 / M_PI, 5) +
+             " deg about (" + fmt(axis.x, 4) + ", " + fmt(axis.y, 4) + ", " + fmt(axis.z, 4) + "), translation (" +
+             fmt(x.translation.x) + ", " + fmt(x.translation.y) + ", " + fmt(x.translation.z) + "), rms " +
+             fmt(fit.rms, 3) + " (tolerance " + fmt(plan.tolerance(), 3) + ")");
   }
 }
 
-/// The fit figures of the report: the worst over the keys (with two poses,
-/// END's fit).
+/// The fit figures of the report: the worst over the parts and keys (with
+/// two poses of one body, END's fit).
 void report_fit(const motion_plan& plan, nlohmann::json& report) {
-  const auto& keys = plan.keys();
   double rms = 0, max_error = 0, uniqueness = std::numeric_limits<double>::infinity();
   int rank = 3;
-  for (std::size_t j = 1; j < keys.size(); ++j) {
-    rms = std::max(rms, keys[j].fit.rms);
-    max_error = std::max(max_error, keys[j].fit.max_error);
-    rank = std::min(rank, keys[j].fit.rank);
-    uniqueness = std::min(uniqueness, keys[j].fit.uniqueness);
-  }
+  for (std::size_t p = 0; p < plan.parts().size(); ++p)
+    for (std::size_t j = 1; j < plan.keys().size(); ++j) {
+      const auto& fit = plan.part_fit(p, j);
+      rms = std::max(rms, fit.rms);
+      max_error = std::max(max_error, fit.max_error);
+      rank = std::min(rank, fit.rank);
+      uniqueness = std::min(uniqueness, fit.uniqueness);
+    }
   report["rms"] = rms;
   report["max_error"] = max_error;
   report["rank"] = rank;
@@ -262,42 +307,73 @@ void report_fit(const motion_plan& plan, nlohmann::json& report) {
   report["bbox_diagonal"] = plan.diagonal();
 }
 
+/// Per part: its size, its own fit at every key, and its rigid body.
+nlohmann::json parts_json(const motion_plan& plan) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+    double rms = 0, max_error = 0;
+    nlohmann::json keys = nlohmann::json::array();
+    for (std::size_t j = 0; j < plan.keys().size(); ++j) {
+      const auto& fit = plan.part_fit(p, j);
+      rms = std::max(rms, fit.rms);
+      max_error = std::max(max_error, fit.max_error);
+      nlohmann::json k = pose_json(fit.transform);
+      k["rms"] = fit.rms;
+      keys.push_back(k);
+    }
+    nlohmann::json part = pose_json(plan.part_fit(p, plan.keys().size() - 1).transform);
+    part["name"] = plan.parts()[p].name;
+    part["vertices"] = plan.parts()[p].vertices.size();
+    part["rms"] = rms;
+    part["max_error"] = max_error;
+    part["body"] = plan.body_of(p);
+    part["keys"] = keys;
+    parts.push_back(part);
+  }
+  return parts;
+}
+
 void report_run(const settings& s, const motion_plan& plan, const output_spec& spec,
                 const std::vector<std::string>& finals, nlohmann::json& report) {
-  const auto& fit = plan.keys().back().fit;
-  report["status"] = posetween::to_string(fit.status);
-  const auto& q = fit.transform.rotation;
-  const auto& t = fit.transform.translation;
-  report["transform"] = {{"rotation", {q.x, q.y, q.z, q.w}}, {"translation", {t.x, t.y, t.z}}};
+  const body& first = plan.bodies()[0];
+  const auto& fit = first.keys.back().fit;
+  bool degenerate = false;
+  for (std::size_t p = 0; p < plan.parts().size(); ++p)
+    for (std::size_t j = 1; j < plan.keys().size(); ++j)
+      degenerate = degenerate || plan.part_fit(p, j).status == posetween::fit_status::degenerate;
+  report["status"] = degenerate ? "degenerate" : "ok";
+  report["transform"] = pose_json(fit.transform);
   report["frames"] = s.frames;
   report["frame_range"] = {spec.first, spec.last};
   report["motion"] = s.motion;
   report["interp"] = s.interp;
   report["ease"] = s.ease;
-  report["pivot"] = {plan.pivot().x, plan.pivot().y, plan.pivot().z};
+  report["pivot"] = {first.pivot.x, first.pivot.y, first.pivot.z};
   report["outputs"] = finals;
   nlohmann::json keys = nlohmann::json::array();
-  for (const plan_key& k : plan.keys()) {
-    const auto& kq = k.fit.transform.rotation;
-    const auto& kt = k.fit.transform.translation;
-    keys.push_back({{"file", k.path},
-                    {"frame", k.frame},
-                    {"rotation", {kq.x, kq.y, kq.z, kq.w}},
-                    {"translation", {kt.x, kt.y, kt.z}},
-                    {"rms", k.fit.rms}});
+  for (std::size_t j = 0; j < plan.keys().size(); ++j) {
+    double rms = 0;
+    for (std::size_t p = 0; p < plan.parts().size(); ++p) rms = std::max(rms, plan.part_fit(p, j).rms);
+    nlohmann::json k = pose_json(first.keys[j].fit.transform);
+    k["file"] = plan.keys()[j].path;
+    k["frame"] = plan.keys()[j].frame;
+    k["rms"] = rms;
+    keys.push_back(k);
   }
   report["keys"] = keys;
+  report["parts"] = parts_json(plan);
+  report["bodies"] = plan.bodies().size();
 }
 
 int run(const settings& s, nlohmann::json& report, messages& say) {
   const plan_settings motion = plan_settings_of(s);
   const output_spec spec = output_spec_of(s);
 
-  scene start;
-  std::vector<matched_pose> keys = read_poses(s, start, say);
+  poses in = read_poses(s, say);
+  const scene& start = in.start;
 
   std::vector<std::string> warnings;
-  const motion_plan plan(start.geometry, std::move(keys), motion, warnings);
+  const motion_plan plan(start.geometry, std::move(in.parts), std::move(in.keys), motion, warnings);
   report_fit(plan, report);
   plan.check_rigidity();
   for (const auto& w : warnings) say.warn(w);
@@ -357,6 +433,14 @@ void add_options(CLI::App& app, settings& s) {
                                    "or cubic-bezier:X1,Y1,X2,Y2 (as in CSS)")
       ->capture_default_str();
   app.add_option("--turns", s.turns, "K1,K2,...: extra full turns per segment (-1: the long way round)");
+  app.add_option("--parts", s.parts, "what moves on its own: auto (the file's parts: glTF mesh nodes, OBJ\n"
+                                     "objects or groups), whole (one body), components (connected faces)")
+      ->check(CLI::IsMember({"auto", "whole", "components"}))
+      ->capture_default_str();
+  app.add_option("--match-parts", s.match_parts, "how parts pair across poses: auto (name if the names agree, else\n"
+                                                 "order), name, order, nearest (least travel among same shapes)")
+      ->check(CLI::IsMember({"auto", "name", "order", "nearest"}))
+      ->capture_default_str();
   app.add_option("--end-condition", s.ends, "smooth paths at the first and last key: chord (scipy's) or natural")
       ->check(CLI::IsMember({"chord", "natural"}))
       ->capture_default_str();

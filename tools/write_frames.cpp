@@ -8,28 +8,46 @@
 
 #include "console.hpp"
 #include "encode_gltf.hpp"
+#include "parts.hpp"
 
 namespace tween {
 namespace {
 
-void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
-                     const std::atomic<bool>& interrupted) {
-  node_keys keys;
+/// One animated node per rigid body: its own vertices about its pivot.
+animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t b, const output_spec& spec) {
+  const body& bd = plan.bodies()[b];
+  animated_node a;
+  const bool whole = plan.bodies().size() == 1;
+  if (!whole) a.name = bd.name;
+  std::vector<std::uint32_t> faces;
+  for (const std::size_t p : bd.parts) faces.insert(faces.end(), plan.parts()[p].faces.begin(), plan.parts()[p].faces.end());
+  std::sort(faces.begin(), faces.end());
+  const mesh own = whole ? mesh{} : submesh(start, bd.vertices, faces);
+  const mesh& m = whole ? start : own;
+  a.layout = make_gltf_layout(m);
+  a.local_positions = bd.local;
+  a.local_normals = m.normals;
+  a.displacements = plan.morph_targets(b);
   std::vector<double> weights;
-  const auto targets = plan.morph_targets();
   for (long k = spec.first; k <= spec.last; ++k) {
-    const rigidd p = plan.pose(k);
-    keys.times.push_back(double(k) / spec.fps);
-    keys.translations.push_back(p.apply(plan.pivot()));
-    keys.rotations.push_back(p.rotation);
-    if (!targets.empty()) {
+    const rigidd p = plan.pose(b, k);
+    a.keys.times.push_back(double(k) / spec.fps);
+    a.keys.translations.push_back(p.apply(bd.pivot));
+    a.keys.rotations.push_back(p.rotation);
+    if (!a.displacements.empty()) {
       plan.morph_weights(k, weights);
-      keys.weights.insert(keys.weights.end(), weights.begin(), weights.end());
+      a.keys.weights.insert(a.keys.weights.end(), weights.begin(), weights.end());
     }
   }
+  return a;
+}
+
+void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
+                     const std::atomic<bool>& interrupted) {
+  std::vector<animated_node> nodes;
+  for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
   std::string bytes;
-  encode_gltf_animation(bytes, spec.format == mesh_format::glb, make_gltf_layout(start), plan.local(), start.normals,
-                        targets, keys);
+  encode_gltf_animation(bytes, spec.format == mesh_format::glb, nodes);
   if (interrupted) throw run_error("interrupted");
   outputs.write(0, bytes);
 }

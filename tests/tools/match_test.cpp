@@ -47,3 +47,44 @@ TEST_CASE("match: a different vertex count or different faces is refused, naming
     CHECK_THAT(e.what(), Catch::Contains("c.obj: its faces differ from a.obj's (4 vs 4 faces, first difference at face 2)"));
   }
 }
+
+TEST_CASE("match: parts paired by name, order and least travel", "[stages][match]") {
+  // Three triangles; the pose lists them in another order, each moved a little.
+  scene a, b;
+  const std::vector<std::string> names{"x", "y", "z"};
+  const std::vector<std::size_t> order{2, 0, 1};  // b's part q is a's part order[q]
+  for (std::size_t q = 0; q < 3; ++q) {
+    for (scene* s : {&a, &b}) {
+      const std::size_t src = s == &a ? q : order[q];
+      part p;
+      p.name = names[src];
+      const std::uint32_t base = std::uint32_t(s->geometry.positions.size());
+      for (std::uint32_t i = 0; i < 3; ++i) {
+        s->geometry.positions.push_back(vec3d(10.0 * double(src) + i, double(i * i), s == &b ? 0.1 : 0.0));
+        p.vertices.push_back(base + i);
+      }
+      p.faces.push_back(std::uint32_t(s->geometry.face_sizes.size()));
+      s->geometry.face_sizes.push_back(3);
+      s->geometry.face_indices.insert(s->geometry.face_indices.end(), {base, base + 1, base + 2});
+      s->parts.push_back(p);
+    }
+  }
+  const std::string pa = "a.gltf", pb = "b.gltf";
+  const scene_parts sa{a, a.parts, pa}, sb{b, b.parts, pb};
+  std::string used;
+  const auto by_name = pair_parts(sa, sb, part_matching::automatic, 1e-3, used);
+  CHECK(used == "name");
+  CHECK(by_name == std::vector<std::size_t>{1, 2, 0});
+  CHECK(pair_parts(sa, sb, part_matching::nearest, 1e-3, used) == by_name);
+  CHECK(pair_parts(sa, sb, part_matching::order, 1e-3, used) == std::vector<std::size_t>{0, 1, 2});
+  const matched_pose m = match_parts(sa, sb, by_name);
+  CHECK(m.positions[0] == vec3d(0, 0, 0.1));  // a's part x, vertex 0, as b moved it
+  // Names that do not agree: listed on both sides.
+  b.parts[0].name = "w";
+  try {
+    pair_parts(sa, sb, part_matching::name, 1e-3, used);
+    FAIL("no error");
+  } catch (const io_error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("missing here: z") && Catch::Contains("not in a.gltf: w"));
+  }
+}

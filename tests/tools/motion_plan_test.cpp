@@ -44,7 +44,7 @@ TEST_CASE("motion_plan: key frames are the key poses' own vertices, noise includ
   const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 1.0), {3, 0, 0}};
   const rigidd x2{quatd::from_axis_angle({1, 1, 0}, 2.0) * x1.rotation, {5, 2, 1}};
   for (auto interp : {posetween::path_kind::linear, posetween::path_kind::smooth}) {
-    std::vector<matched_pose> keys{match_start(scene{m, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-5),
+    std::vector<matched_pose> keys{match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-5),
                                    moved(m, x2, "c.obj", 1e-5)};
     const auto expected_b = keys[1].positions, expected_c = keys[2].positions;
     plan_settings s;
@@ -52,7 +52,7 @@ TEST_CASE("motion_plan: key frames are the key poses' own vertices, noise includ
     s.key_frames = {0, 10, 30};
     s.interp = interp;
     std::vector<std::string> warnings;
-    const motion_plan plan(m, std::move(keys), s, warnings);
+    const motion_plan plan(m, {whole_part(m, "m")}, std::move(keys), s, warnings);
     plan.check_rigidity();
     CHECK(warnings.empty());
     std::vector<vec3d> pos, nrm;
@@ -68,7 +68,7 @@ TEST_CASE("motion_plan: key frames are the key poses' own vertices, noise includ
     CHECK(max_distance(pos, expected_b) < 0.5);
     // In between, the body is where the pose says, up to the blended noise.
     plan.frame(5, pos, nrm);
-    const rigidd p = plan.pose(5);
+    const rigidd p = plan.pose(0, 5);
     std::vector<vec3d> rigid_only;
     for (const auto& v : m.positions) rigid_only.push_back(p.apply(v));
     CHECK(max_distance(pos, rigid_only) < 1e-4);
@@ -82,13 +82,13 @@ TEST_CASE("motion_plan: the pivot moves on a straight line between two keys", "[
   s.frames = 9;
   s.key_frames = {0, 8};
   std::vector<std::string> warnings;
-  const motion_plan plan(m, {match_start(scene{m, {}, {}}, "a.obj"), moved(m, x, "b.obj")}, s, warnings);
-  const vec3d c = plan.pivot(), xc = x.apply(c);
+  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x, "b.obj")}, s, warnings);
+  const vec3d c = plan.bodies()[0].pivot, xc = x.apply(c);
   for (long k = 0; k <= 8; ++k) {
     const vec3d want = c + (xc - c) * (double(k) / 8);
-    CHECK(posetween::detail::norm(plan.pose(k).apply(c) - want) < 1e-13);
+    CHECK(posetween::detail::norm(plan.pose(0, k).apply(c) - want) < 1e-13);
   }
-  CHECK(plan.morph_targets().empty());  // exact data: no residual worth a target
+  CHECK(plan.morph_targets(0).empty());  // exact data: no residual worth a target
 }
 
 TEST_CASE("motion_plan: morph weights follow the segments", "[stages][plan]") {
@@ -98,9 +98,9 @@ TEST_CASE("motion_plan: morph weights follow the segments", "[stages][plan]") {
   s.key_frames = {0, 5, 20};
   std::vector<std::string> warnings;
   const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 0.5), {1, 0, 0}};
-  const motion_plan plan(m, {match_start(scene{m, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-4), moved(m, x1, "c.obj", 1e-4)},
+  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-4), moved(m, x1, "c.obj", 1e-4)},
                          s, warnings);
-  REQUIRE(plan.morph_targets().size() == 2);
+  REQUIRE(plan.morph_targets(0).size() == 2);
   std::vector<double> w;
   plan.morph_weights(0, w);
   CHECK(w == std::vector<double>{0, 0});
@@ -121,11 +121,57 @@ TEST_CASE("motion_plan: a key that is not a rigid motion is refused, naming it",
   s.frames = 5;
   s.key_frames = {0, 4};
   std::vector<std::string> warnings;
-  const motion_plan plan(m, {match_start(scene{m, {}, {}}, "a.obj"), bent}, s, warnings);
+  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), bent}, s, warnings);
   try {
     plan.check_rigidity();
     FAIL("no error");
   } catch (const run_error& e) {
     CHECK_THAT(e.what(), Catch::StartsWith("bent.obj: not a rigid motion of a.obj: rms"));
   }
+}
+
+TEST_CASE("motion_plan: parts move on their own; parts that move together form one body", "[stages][plan]") {
+  // Four copies of the mesh side by side: a and b move together, c alone,
+  // d stays where it is.
+  mesh m;
+  const mesh one = asymmetric_mesh();
+  std::vector<part> parts;
+  for (int c = 0; c < 4; ++c) {
+    part p;
+    p.name = std::string(1, char('a' + c));
+    const std::uint32_t base = std::uint32_t(m.positions.size());
+    for (std::size_t i = 0; i < one.positions.size(); ++i) {
+      m.positions.push_back(one.positions[i] + vec3d(10.0 * c, 0, 0));
+      p.vertices.push_back(base + std::uint32_t(i));
+    }
+    parts.push_back(p);
+  }
+  const rigidd together{quatd::from_axis_angle({0, 1, 0}, 1.0), {0, 5, 0}};
+  const rigidd alone{quatd::from_axis_angle({1, 0, 0}, -2.0), {3, 0, 1}};
+  matched_pose end{"end.obj", m.positions, {}};
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const std::size_t c = i / one.positions.size();
+    if (c < 2) end.positions[i] = together.apply(m.positions[i]);
+    if (c == 2) end.positions[i] = alone.apply(m.positions[i]);
+  }
+  plan_settings s;
+  s.frames = 11;
+  s.key_frames = {0, 10};
+  std::vector<std::string> warnings;
+  const motion_plan plan(m, parts, {{"start.obj", m.positions, {}}, end}, s, warnings);
+  plan.check_rigidity();
+  REQUIRE(plan.bodies().size() == 3);
+  CHECK(plan.body_of(0) == plan.body_of(1));
+  CHECK(plan.body_of(2) != plan.body_of(0));
+  CHECK(plan.bodies()[plan.body_of(3)].still);
+  std::vector<vec3d> pos, nrm;
+  plan.frame(5, pos, nrm);
+  // d has not moved by a single bit; a and b turned as one about their
+  // common centroid, so their distance is kept mid-way.
+  for (const std::uint32_t v : parts[3].vertices) CHECK(pos[v] == m.positions[v]);
+  const std::uint32_t va = parts[0].vertices[0], vb = parts[1].vertices[5];
+  CHECK(std::abs(posetween::detail::norm(pos[va] - pos[vb]) - posetween::detail::norm(m.positions[va] - m.positions[vb])) < 1e-12);
+  // Each body is rigid at every frame.
+  const rigidd x = plan.pose(plan.body_of(2), 5);
+  for (const std::uint32_t v : parts[2].vertices) CHECK(posetween::detail::norm(pos[v] - x.apply(m.positions[v])) < 1e-12);
 }

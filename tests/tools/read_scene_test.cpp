@@ -28,8 +28,8 @@ TEST_CASE("read_scene: OBJ in file order, in double, one part named after the fi
   CHECK(s.geometry.face_sizes[0] == 4);
   REQUIRE(s.parts.size() == 1);
   CHECK(s.parts[0].name == "box");
-  CHECK(s.parts[0].vertex_count == 9);
-  CHECK(s.parts[0].face_count == 6);
+  CHECK(s.parts[0].vertices.size() == 9);
+  CHECK(s.parts[0].faces.size() == 6);
 }
 
 TEST_CASE("read_scene: PLY and OFF headers are checked before OpenMesh reads", "[stages][read]") {
@@ -93,8 +93,32 @@ TEST_CASE("read_scene: glTF mesh nodes are parts, world transforms applied", "[s
   REQUIRE(s.parts.size() == 2);
   CHECK(s.parts[0].name == "base");
   CHECK(s.parts[1].name == "arm");
-  CHECK(s.parts[1].first_vertex == 3);
-  CHECK(s.parts[1].vertex_count == 3);
+  CHECK(s.parts[1].vertices == std::vector<std::uint32_t>{3, 4, 5});
+  CHECK(s.parts[1].faces == std::vector<std::uint32_t>{1});
+  CHECK(s.parts[1].node == 1);
+  REQUIRE(s.nodes.size() == 2);
+  CHECK(s.nodes[1].parent == 0);
+  CHECK(s.nodes[1].world[3][0] == 10.0);
   CHECK(s.geometry.positions[4].x == 11.0);
   CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5});
+}
+
+TEST_CASE("read_scene: OBJ 'o' blocks (else 'g' groups) are parts", "[stages][read]") {
+  temp_dir d;
+  const std::string two = "o left\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n"
+                          "o right\nv 5 0 0\nv 6 0 0\nv 5 1 0\nv 5 0 1\ng sub\nf 4 5 6\nf 4 6 7\n";
+  const scene s = read_scene(d.file("two.obj", two));
+  REQUIRE(s.parts.size() == 2);
+  CHECK(s.parts[0].name == "left");
+  CHECK(s.parts[1].name == "right");
+  CHECK(s.parts[1].vertices == std::vector<std::uint32_t>{3, 4, 5, 6});
+  CHECK(s.parts[1].faces == std::vector<std::uint32_t>{1, 2});
+  // Groups when there are no objects.
+  const scene g = read_scene(d.file("g.obj", "g a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ng b\nv 3 0 0\nv 4 0 0\nv 3 1 0\nf 4 5 6\n"));
+  REQUIRE(g.parts.size() == 2);
+  CHECK(g.parts[1].name == "b");
+  // A face across blocks: one part, with a warning.
+  const scene x = read_scene(d.file("x.obj", "o a\nv 0 0 0\nv 1 0 0\no b\nv 0 1 0\nf 1 2 3\n"));
+  CHECK(x.parts.size() == 1);
+  CHECK(x.warnings.size() == 1);
 }

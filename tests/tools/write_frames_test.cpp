@@ -62,7 +62,7 @@ TEST_CASE("write_frames: a sequence through an output set, committed together", 
   ps.frames = 5;
   ps.key_frames = {0, 4};
   std::vector<std::string> warnings;
-  const motion_plan plan(m, {{"start.obj", m.positions, {}}, end}, ps, warnings);
+  const motion_plan plan(m, {whole_part(m, "m")}, {{"start.obj", m.positions, {}}, end}, ps, warnings);
   output_spec spec = make_output_spec(d / "f_%d.obj");
   spec.last = 4;
   spec.threads = 2;
@@ -82,7 +82,7 @@ TEST_CASE("write_frames: an interrupt leaves nothing behind", "[stages][write]")
   ps.frames = 3;
   ps.key_frames = {0, 2};
   std::vector<std::string> warnings;
-  const motion_plan plan(m, {{"a.obj", m.positions, {}}, {"b.obj", m.positions, {}}}, ps, warnings);
+  const motion_plan plan(m, {whole_part(m, "m")}, {{"a.obj", m.positions, {}}, {"b.obj", m.positions, {}}}, ps, warnings);
   output_spec spec = make_output_spec(d / "anim.glb");
   spec.last = 2;
   {
