@@ -13,10 +13,10 @@ add_library(tween_stages STATIC
   read_scene.cpp header_checks.cpp double_coordinates.cpp read_openmesh.cpp read_gltf.cpp
   parts.cpp match.cpp assignment.cpp
   motion_plan.cpp
-  encode_mesh.cpp encode_gltf.cpp output_files.cpp write_frames.cpp console.cpp)
+  encode_mesh.cpp encode_gltf.cpp encode_gltf_scene.cpp output_files.cpp write_frames.cpp console.cpp)
 target_include_directories(tween_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tween_stages PUBLIC posetween::posetween Threads::Threads
-                      PRIVATE posetween_warnings OpenMeshCore TinyGLTF::TinyGLTF)
+                      PRIVATE posetween_warnings OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
 # containers (instantiated in our file, so not silenced as a system header).
 set_source_files_properties(read_openmesh.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

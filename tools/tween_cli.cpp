@@ -386,7 +386,7 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
   } catch (const std::invalid_argument& e) {
     throw usage_error(e.what());
   }
-  write_frames(plan, start.geometry, spec, outputs, interrupted);
+  write_frames(plan, start, s.inputs[0], spec, outputs, interrupted);
   outputs.commit();
 
   report_run(s, plan, spec, finals, report);

@@ -8,6 +8,7 @@
 
 #include "console.hpp"
 #include "encode_gltf.hpp"
+#include "encode_gltf_scene.hpp"
 #include "parts.hpp"
 
 namespace tween {
@@ -40,6 +41,23 @@ animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t 
     }
   }
   return a;
+}
+
+/// START's glTF document, its mesh nodes moved with their bodies.
+void write_scene_animation(const motion_plan& plan, const scene& start, const std::string& start_path,
+                           const output_spec& spec, output_set& outputs, const std::atomic<bool>& interrupted) {
+  scene_motion motion;
+  motion.motions.resize(start.nodes.size());
+  for (long k = spec.first; k <= spec.last; ++k) motion.times.push_back(double(k) / spec.fps);
+  for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+    const std::size_t b = plan.body_of(p);
+    auto& m = motion.motions[std::size_t(plan.parts()[p].node)];
+    for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
+  }
+  std::string bytes;
+  encode_gltf_scene(bytes, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
+  if (interrupted) throw run_error("interrupted");
+  outputs.write(0, bytes);
 }
 
 void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
@@ -147,12 +165,16 @@ std::vector<std::string> output_paths(const output_spec& spec) {
   return paths;
 }
 
-void write_frames(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
-                  const std::atomic<bool>& interrupted) {
-  if (!spec.pattern)
-    write_animation(plan, start, spec, outputs, interrupted);
+void write_frames(const motion_plan& plan, const scene& start, const std::string& start_path, const output_spec& spec,
+                  output_set& outputs, const std::atomic<bool>& interrupted) {
+  bool document = !spec.pattern && plan.parts().size() > 1 && !start.nodes.empty();
+  for (const part& p : plan.parts()) document = document && p.node >= 0;
+  if (document)
+    write_scene_animation(plan, start, start_path, spec, outputs, interrupted);
+  else if (!spec.pattern)
+    write_animation(plan, start.geometry, spec, outputs, interrupted);
   else
-    sequence_writer(plan, start, spec, outputs, interrupted).run();
+    sequence_writer(plan, start.geometry, spec, outputs, interrupted).run();
 }
 
 }  // namespace tween

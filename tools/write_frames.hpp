@@ -43,7 +43,10 @@ output_spec make_output_spec(const std::string& path);
 std::vector<std::string> output_paths(const output_spec& spec);
 
 /// Writes every output of `spec` into `outputs` (not yet committed).
-void write_frames(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
-                  const std::atomic<bool>& interrupted);
+/// An animated glTF of a glTF scene of several parts is START's own
+/// document plus the animation (encode_gltf_scene.hpp); any other is built
+/// afresh, one node per rigid body (encode_gltf.hpp).
+void write_frames(const motion_plan& plan, const scene& start, const std::string& start_path, const output_spec& spec,
+                  output_set& outputs, const std::atomic<bool>& interrupted);
 
 }  // namespace tween

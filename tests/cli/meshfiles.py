@@ -2,6 +2,7 @@
 independently of it, so that the tests check its files against their specs
 and not against its own code."""
 import json
+import os
 import struct
 
 import numpy as np
@@ -203,3 +204,148 @@ def read_obj_corner_uv(path):
             elif w and w[0] == "f":
                 out += [vt[int(c.split("/")[1]) - 1] for c in w[1:]]
     return np.array(out)
+
+
+def box(size=(1.0, 1.0, 1.0)):
+    """A box of 24 vertices (4 per side, as exporters write them for flat
+    shading) and 12 triangles, centred on the origin."""
+    sx, sy, sz = (s / 2 for s in size)
+    v, f = [], []
+    for axis in range(3):
+        for sign in (-1, 1):
+            u, w = [(a) for a in range(3) if a != axis]
+            base = len(v)
+            for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                p = [0.0, 0.0, 0.0]
+                p[axis] = sign
+                p[u], p[w] = a, b
+                v.append([p[0] * sx, p[1] * sy, p[2] * sz])
+            quad = [base, base + 1, base + 2, base + 3]
+            if sign < 0:
+                quad = quad[::-1]
+            f += [[quad[0], quad[1], quad[2]], [quad[0], quad[2], quad[3]]]
+    return np.array(v), f
+
+
+def write_gltf_scene(path, nodes, roots, meshes, materials=(), images=(), textures=(), binary=False, extras=None):
+    """A glTF scene: `meshes` a list of (vertices, triangles, material index
+    or None, uv or None); `nodes` glTF node dicts (mesh, children,
+    translation, rotation, scale, matrix, name) as given; images as
+    {"uri": ...} dicts. Writes .gltf (buffer as a data URI) or GLB."""
+    import base64
+
+    blob = b""
+    views, accessors, out_meshes = [], [], []
+
+    def add(arr, target=None):
+        nonlocal blob
+        while len(blob) % 4:
+            blob += b"\0"
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": arr.nbytes})
+        if target:
+            views[-1]["target"] = target
+        blob += arr.tobytes()
+        return len(views) - 1
+
+    for v, tris, mat, uv in meshes:
+        pos = np.asarray(v, dtype="<f4")
+        idx = np.asarray([i for t in tris for i in t], dtype="<u4")
+        accessors.append({"bufferView": add(pos, 34962), "componentType": 5126, "count": len(pos), "type": "VEC3",
+                          "min": pos.min(axis=0).tolist(), "max": pos.max(axis=0).tolist()})
+        attributes = {"POSITION": len(accessors) - 1}
+        if uv is not None:
+            t = np.asarray(uv, dtype="<f4")
+            accessors.append({"bufferView": add(t, 34962), "componentType": 5126, "count": len(t), "type": "VEC2"})
+            attributes["TEXCOORD_0"] = len(accessors) - 1
+        accessors.append({"bufferView": add(idx, 34963), "componentType": 5125, "count": len(idx), "type": "SCALAR"})
+        prim = {"attributes": attributes, "indices": len(accessors) - 1, "mode": 4}
+        if mat is not None:
+            prim["material"] = mat
+        out_meshes.append({"primitives": [prim]})
+    doc = {"asset": {"version": "2.0", "generator": "posetween tests"}, "scene": 0,
+           "scenes": [{"nodes": list(roots)}], "nodes": list(nodes), "meshes": out_meshes,
+           "bufferViews": views, "accessors": accessors}
+    if materials:
+        doc["materials"] = list(materials)
+    if images:
+        doc["images"] = list(images)
+        doc["samplers"] = [{"magFilter": 9729, "minFilter": 9729}]
+    if textures:
+        doc["textures"] = list(textures)
+    if extras is not None:
+        doc["extras"] = extras
+    while len(blob) % 4:
+        blob += b"\0"
+    if binary:
+        doc["buffers"] = [{"byteLength": len(blob)}]
+        text = json.dumps(doc).encode()
+        while len(text) % 4:
+            text += b" "
+        data = struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(text) + 8 + len(blob))
+        data += struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(blob), 0x004E4942) + blob
+        open(path, "wb").write(data)
+    else:
+        doc["buffers"] = [{"byteLength": len(blob), "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}]
+        with open(path, "w") as f:
+            json.dump(doc, f)
+
+
+def load_gltf(path):
+    """The JSON of a .gltf or GLB and the bytes of each of its buffers (data
+    URIs, external files, or the GLB's BIN chunk)."""
+    import base64
+
+    if path.endswith(".glb"):
+        doc, binary = read_glb(path)
+    else:
+        doc, binary = json.load(open(path)), b""
+    buffers = []
+    for b in doc.get("buffers", []):
+        uri = b.get("uri")
+        if uri is None:
+            buffers.append(binary)
+        elif uri.startswith("data:"):
+            buffers.append(base64.b64decode(uri.split(",", 1)[1]))
+        else:
+            buffers.append(open(os.path.join(os.path.dirname(path), uri), "rb").read())
+    return doc, buffers
+
+
+def accessor_of(doc, buffers, index):
+    """Accessor `index` as a numpy array (float, unsigned int or short)."""
+    a = doc["accessors"][index]
+    view = doc["bufferViews"][a["bufferView"]]
+    width = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}[a["type"]]
+    dtype = {5126: "<f4", 5125: "<u4", 5123: "<u2", 5121: "u1"}[a["componentType"]]
+    start = view.get("byteOffset", 0) + a.get("byteOffset", 0)
+    arr = np.frombuffer(buffers[view["buffer"]], dtype=dtype, count=a["count"] * width, offset=start)
+    return arr.reshape(a["count"], width) if width > 1 else arr
+
+
+def node_world_matrices(doc, local=None):
+    """The world matrix of every node of the default scene; `local` may
+    replace some nodes' local matrices (node index -> 4x4)."""
+    from scipy.spatial.transform import Rotation
+
+    def local_of(i):
+        if local and i in local:
+            return local[i]
+        n = doc["nodes"][i]
+        if "matrix" in n:
+            return np.array(n["matrix"], dtype=float).reshape(4, 4).T
+        m = np.eye(4)
+        r = Rotation.from_quat(n.get("rotation", [0, 0, 0, 1])).as_matrix()
+        m[:3, :3] = r * np.array(n.get("scale", [1, 1, 1]))
+        m[:3, 3] = n.get("translation", [0, 0, 0])
+        return m
+
+    world = {}
+
+    def visit(i, parent):
+        world[i] = parent @ local_of(i)
+        for c in doc["nodes"][i].get("children", []):
+            visit(c, world[i])
+
+    for r in doc["scenes"][doc.get("scene", 0)]["nodes"]:
+        visit(r, np.eye(4))
+    return world
