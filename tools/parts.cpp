@@ -1,5 +1,7 @@
 #include "parts.hpp"
 
+#include <array>
+#include <map>
 #include <numeric>
 
 namespace tween {
@@ -21,6 +23,14 @@ struct disjoint_sets {
 
 std::vector<part> components(const mesh& m, const std::string& name) {
   disjoint_sets sets(m.positions.size());
+  // Vertices at the same position are one point of the surface (exporters
+  // split them at hard edges and UV seams: a flat-shaded box has 24).
+  std::map<std::array<double, 3>, std::uint32_t> at;
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    const auto& p = m.positions[v];
+    const auto [it, added] = at.emplace(std::array<double, 3>{p.x, p.y, p.z}, v);
+    if (!added) sets.join(it->second, v);
+  }
   const auto offsets = face_offsets(m);
   for (std::size_t f = 0; f < m.face_sizes.size(); ++f)
     for (std::size_t k = offsets[f] + 1; k < offsets[f + 1]; ++k) sets.join(m.face_indices[offsets[f]], m.face_indices[k]);

@@ -5,8 +5,9 @@
 // faces: `whole`, one part (the body as a whole, as with two poses of one
 // mesh); `auto`, the file's own parts (glTF mesh nodes, OBJ objects or
 // groups) when it has more than one, else the whole; `components`, the
-// connected components of the faces (a vertex no face uses is a component
-// of its own), in the order of their first vertex.
+// connected components of the faces, through shared vertices and vertices
+// at the same position (a vertex no face uses is a component of its own),
+// in the order of their first vertex.
 
 #include <string>
 #include <vector>

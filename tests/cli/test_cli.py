@@ -721,5 +721,268 @@ class keys(cli_case):
         self.assert_fails(1, self.start, self.start, "-n", 10, "-o", o, "--turns", "1", says=["no axis to turn about"])
 
 
+def rigid_motion(rotvec, translation):
+    m = np.eye(4)
+    m[:3, :3] = Rotation.from_rotvec(rotvec).as_matrix()
+    m[:3, 3] = translation
+    return m
+
+
+def apply(m, v):
+    return np.asarray(v) @ m[:3, :3].T + m[:3, 3]
+
+
+class scenes(cli_case):
+    """Scenes of parts: --parts, --match-parts, materials and hierarchy kept."""
+
+    def boxes(self, n=6):
+        """n boxes of different sizes, each with its own motion."""
+        rng = np.random.default_rng(5)
+        out = []
+        for i in range(n):
+            v, f = mf.box((1 + 0.1 * i, 1.5, 0.7 + 0.05 * i))
+            start = rigid_motion(rng.normal(size=3), [3.0 * i, 0, 0])
+            move = rigid_motion(rng.normal(size=3), rng.normal(size=3) * 4)
+            out.append((v, f, start, move))
+        return out
+
+    def write_boxes_gltf(self, path, boxes, moved, order=None, names=True, binary=False, materials=True):
+        from scipy.spatial.transform import Rotation as R
+        order = order or list(range(len(boxes)))
+        nodes, meshes = [], []
+        for slot, i in enumerate(order):
+            v, f, start, move = boxes[i]
+            m = move @ start if moved else start
+            meshes.append((v, f, i % 3 if materials else None, None))
+            node = {"mesh": slot, "translation": m[:3, 3].tolist(), "rotation": R.from_matrix(m[:3, :3]).as_quat().tolist()}
+            if names:
+                node["name"] = "box%d" % i
+            nodes.append(node)
+        mats = [{"name": c, "pbrMetallicRoughness": {"baseColorFactor": rgb + [1]}}
+                for c, rgb in (("red", [1, 0, 0]), ("green", [0, 1, 0]), ("blue", [0, 0, 1]))]
+        mf.write_gltf_scene(path, nodes, list(range(len(nodes))), meshes, materials=mats if materials else (), binary=binary)
+
+    def check_parts_move_rigidly(self, frames, boxes, n):
+        """Each box's vertices in each OBJ frame: rigid, on its own motion, the
+        centroid on a straight line, landing exactly on its end pose."""
+        offsets = np.cumsum([0] + [len(b[0]) for b in boxes])
+        for k in range(n):
+            v = mf.read_obj(frames[k])[0]
+            for i, (bv, _, start, move) in enumerate(boxes):
+                part = v[offsets[i]:offsets[i + 1]]
+                s0, s1 = apply(start, bv), apply(move @ start, bv)
+                _, rms = kabsch(s0, part)
+                self.assertLess(rms, 1e-5, "box %d frame %d not rigid" % (i, k))
+                t = k / (n - 1)
+                close(part.mean(axis=0), (1 - t) * s0.mean(axis=0) + t * s1.mean(axis=0), 2e-5, "box %d frame %d" % (i, k))
+
+    def test_boxes_matched_by_name_move_on_their_own(self):
+        boxes = self.boxes()
+        self.write_boxes_gltf(self.path("s.gltf"), boxes, False)
+        self.write_boxes_gltf(self.path("e.gltf"), boxes, True, order=[3, 1, 5, 0, 2, 4])  # shuffled
+        n = 9
+        out, err = self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", n, "-o", self.path("f", "f%d.obj"), "--json")
+        self.assertIn("6 parts, matched by name", err)
+        report = json.loads(out)
+        self.assertEqual(report["bodies"], 6)
+        self.assertEqual([p["name"] for p in report["parts"]], ["box%d" % i for i in range(6)])
+        for p, (_, _, _, move) in zip(report["parts"], boxes):
+            self.assertEqual(p["vertices"], 24)
+            self.assertLess(p["rms"], 1e-5)
+            self.assertLess((Rotation.from_quat(p["rotation"]).inv() * Rotation.from_matrix(move[:3, :3])).magnitude(), 1e-6)
+        self.check_parts_move_rigidly([self.path("f", "f%d.obj" % k) for k in range(n)], boxes, n)
+
+    def test_nearest_pairs_unnamed_reordered_parts(self):
+        boxes = self.boxes(5)
+        for b in range(5):  # small moves, so that the least travel is the truth
+            boxes[b] = boxes[b][:3] + (rigid_motion([0.1 * b, 0, 0.2], [0.3, 0.2 * b, 0]),)
+        self.write_boxes_gltf(self.path("s.gltf"), boxes, False, names=False)
+        self.write_boxes_gltf(self.path("e.gltf"), boxes, True, order=[4, 2, 0, 3, 1], names=False)
+        n = 5
+        _, err = self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", n, "-o", self.path("f", "f%d.obj"),
+                                "--match-parts", "nearest")
+        self.check_parts_move_rigidly([self.path("f", "f%d.obj" % k) for k in range(n)], boxes, n)
+        # By order they do not match: not a rigid motion, naming the part.
+        self.assert_fails(1, self.path("s.gltf"), self.path("e.gltf"), "-n", n, "-o", self.path("g", "f%d.obj"),
+                          "--match-parts", "order", says=["part '", "is not a rigid motion"])
+
+    def test_animated_glb_keeps_the_scene(self):
+        boxes = self.boxes()
+        for binary in (False, True):
+            ext = ".glb" if binary else ".gltf"
+            self.write_boxes_gltf(self.path("s" + ext), boxes, False, binary=binary)
+            self.write_boxes_gltf(self.path("e" + ext), boxes, True, binary=binary)
+            for out in ("anim.glb", "anim.gltf"):
+                target = self.path("out" + ext, out)
+                n, fps = 7, 12
+                self.assert_ok(self.path("s" + ext), self.path("e" + ext), "-n", n, "-o", target, "--fps", fps)
+                self.validate(target)
+                doc, buffers = mf.load_gltf(target)
+                start, _ = mf.load_gltf(self.path("s" + ext))
+                self.assertEqual(doc["materials"], start["materials"])
+                self.assertEqual(doc["meshes"], start["meshes"])
+                self.assertEqual([n_.get("name") for n_ in doc["nodes"]], [n_.get("name") for n_ in start["nodes"]])
+                anim = doc["animations"][0]
+                self.assertEqual(len(anim["channels"]), 12)  # translation and rotation of 6 nodes
+                inputs = {s_["input"] for s_ in anim["samplers"]}
+                self.assertEqual(len(inputs), 1)  # one shared time accessor
+                close(mf.accessor_of(doc, buffers, inputs.pop()), np.arange(n) / fps, 1e-7)
+                for c in anim["channels"]:
+                    self.assertEqual(anim["samplers"][c["sampler"]]["interpolation"], "LINEAR")
+                # The last key puts every box on its end pose.
+                chan = {(c["target"]["node"], c["target"]["path"]): anim["samplers"][c["sampler"]]["output"]
+                        for c in anim["channels"]}
+                for i, (_, _, st, move) in enumerate(boxes):
+                    t = mf.accessor_of(doc, buffers, chan[(i, "translation")])[-1]
+                    r = mf.accessor_of(doc, buffers, chan[(i, "rotation")])[-1]
+                    want = move @ st
+                    close(t, want[:3, 3], 2e-5)
+                    self.assertLess((Rotation.from_quat(r).inv() * Rotation.from_matrix(want[:3, :3])).magnitude(), 1e-5)
+
+    def test_parent_and_child_both_move_and_textures_are_kept(self):
+        from scipy.spatial.transform import Rotation as R
+        v, f = mf.box((1, 2, 0.5))
+        uv = np.tile([[0, 0], [1, 0], [1, 1], [0, 1]], (6, 1))
+        png = bytes.fromhex("89504e470d0a1a0a0000000d4948445200000001000000010806000000"
+                            "1f15c4890000000d49444154789c63f8cfc0f01f0005000201a3ae3b2d0000000049454e44ae426082")
+        os.makedirs(self.path("in", "tex"))
+        open(self.path("in", "tex", "wood.png"), "wb").write(png)
+        images = [{"uri": "tex/wood.png"}]
+        textures = [{"source": 0, "sampler": 0}]
+        mats = [{"name": "wood", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+        q = lambda rv: R.from_rotvec(rv).as_quat().tolist()
+        def nodes(moved):
+            return [{"name": "arm", "mesh": 0, "children": [1], "translation": [0, 0, 0] if not moved else [1, 2, 0],
+                     "rotation": q([0, 0, 0] if not moved else [0, 0, 1.2])},
+                    {"name": "hand", "mesh": 0, "translation": [0, 3, 0], "rotation": q([0, 0, 0] if not moved else [0.8, 0, 0])}]
+        for name, moved in (("s.gltf", False), ("e.gltf", True)):
+            mf.write_gltf_scene(self.path("in", name), nodes(moved), [0], [(v, f, 0, uv), (v, f, 0, uv)],
+                                materials=mats, images=images, textures=textures)
+        target = self.path("elsewhere", "anim.gltf")
+        self.assert_ok(self.path("in", "s.gltf"), self.path("in", "e.gltf"), "-n", 5, "-o", target)
+        self.validate(target)
+        doc = json.load(open(target))
+        uri = doc["images"][0]["uri"]
+        self.assertEqual(open(os.path.join(self.path("elsewhere"), uri), "rb").read(), png)  # resolves, unchanged
+        self.assertNotIn(os.path.join("elsewhere", "tex"), self.files_under())  # not copied: referenced
+        # The hand is animated in the arm's frame and lands on its end pose.
+        doc_e, _ = mf.load_gltf(self.path("in", "e.gltf"))
+        want = mf.node_world_matrices(doc_e)
+        d, buffers = mf.load_gltf(target)
+        anim = d["animations"][0]
+        last = {}
+        for c in anim["channels"]:
+            last[(c["target"]["node"], c["target"]["path"])] = mf.accessor_of(d, buffers, anim["samplers"][c["sampler"]]["output"])[-1]
+        local = {}
+        for i in (0, 1):
+            m = np.eye(4)
+            m[:3, :3] = Rotation.from_quat(last[(i, "rotation")]).as_matrix()
+            m[:3, 3] = last[(i, "translation")]
+            local[i] = m
+        got = mf.node_world_matrices(d, local)
+        for i in (0, 1):
+            close(got[i], want[i], 2e-5, "node %d" % i)
+
+    def test_obj_objects_that_move_together_stay_together(self):
+        rng = np.random.default_rng(3)
+        v, f = mf.box()
+        offsets = [np.array([0, 0, 0]), np.array([1.5, 0, 0]), np.array([6, 0, 0])]
+        together = rigid_motion([0, 0, 2.5], [1, 4, 0])
+        alone = rigid_motion([2.0, 0, 0], [-3, 0, 1])
+        def write(path, moved):
+            with open(path, "w") as out:
+                out.write("mtllib boxes.mtl\n")
+                for i, o in enumerate(offsets):
+                    p = v + o
+                    if moved:
+                        p = apply(together if i < 2 else alone, p)
+                    out.write("o part%d\nusemtl m%d\n" % (i, i))
+                    for x in p:
+                        out.write("v %.17g %.17g %.17g\n" % tuple(x))
+                    for tri in f:
+                        out.write("f %s\n" % " ".join(str(24 * i + t + 1) for t in tri))
+        write(self.path("s.obj"), False)
+        write(self.path("e.obj"), True)
+        n = 11
+        out, _ = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", n, "-o", self.path("f", "f%02d.obj"), "--json")
+        report = json.loads(out)
+        self.assertEqual(report["bodies"], 2)
+        self.assertEqual([p["body"] for p in report["parts"]], [0, 0, 1])
+        for k in range(n):
+            w = mf.read_obj(self.path("f", "f%02d.obj" % k))[0]
+            a, b = w[:24], w[24:48]
+            # The two halves of the pair turn about one pivot: the gap between them is kept.
+            close(np.linalg.norm(a.mean(axis=0) - b.mean(axis=0)), 1.5, 1e-5, "frame %d" % k)
+        # --parts whole: the same frames as the same mesh without its 'o' lines.
+        plain = [l for l in open(self.path("s.obj")) if not l.startswith("o ")]
+        open(self.path("s_plain.obj"), "w").writelines(plain)
+        moved_whole = [l for l in open(self.path("s.obj"))]
+        with open(self.path("e_whole.obj"), "w") as out_f:  # one rigid motion for everything
+            for l in moved_whole:
+                if l.startswith("v "):
+                    x = np.array([float(t) for t in l.split()[1:4]])
+                    out_f.write("v %.17g %.17g %.17g\n" % tuple(apply(together, x)))
+                else:
+                    out_f.write(l)
+        self.assert_ok(self.path("s.obj"), self.path("e_whole.obj"), "-n", 4, "-o", self.path("w", "f%d.obj"), "--parts", "whole")
+        self.assert_ok(self.path("s_plain.obj"), self.path("e_whole.obj"), "-n", 4, "-o", self.path("p", "f%d.obj"))
+        for k in range(4):
+            self.assertEqual(open(self.path("w", "f%d.obj" % k), "rb").read(), open(self.path("p", "f%d.obj" % k), "rb").read())
+        # Without parts the scene is not one rigid body.
+        self.assert_fails(1, self.path("s.obj"), self.path("e.obj"), "-n", 4, "-o", self.path("x", "f%d.obj"),
+                          "--parts", "whole", says=["not a rigid motion"])
+
+    def test_components_split_single_mesh_formats(self):
+        v, f = mf.box()
+        a = rigid_motion([0, 1.0, 0], [0, 0, 3])
+        b = rigid_motion([0, 0, -1.5], [2, 0, 0])
+        both = np.vstack([v, v + [4, 0, 0]])
+        faces = f + [[i + 24 for i in t] for t in f]
+        mf.write_ply_ascii(self.path("s.ply"), both, faces)
+        mf.write_ply_ascii(self.path("e.ply"), np.vstack([apply(a, v), apply(b, v + [4, 0, 0])]), faces)
+        out, _ = self.assert_ok(self.path("s.ply"), self.path("e.ply"), "-n", 5, "-o", self.path("f", "f%d.obj"),
+                                "--parts", "components", "--json")
+        report = json.loads(out)
+        self.assertEqual([p["vertices"] for p in report["parts"]], [24, 24])
+        self.assertEqual(report["bodies"], 2)
+        self.assert_fails(1, self.path("s.ply"), self.path("e.ply"), "-n", 5, "-o", self.path("g", "f%d.obj"),
+                          says=["not a rigid motion"])
+
+    def test_scene_through_three_keys(self):
+        boxes = self.boxes(4)
+        self.write_boxes_gltf(self.path("a.glb"), boxes, False, binary=True)
+        self.write_boxes_gltf(self.path("c.glb"), boxes, True, binary=True)
+        mid = [(v, f, st, rigid_motion([0, 0, 0.5], [0, 5, 0])) for v, f, st, _ in boxes]
+        self.write_boxes_gltf(self.path("b.glb"), mid, True, binary=True)
+        out, _ = self.assert_ok(self.path("a.glb"), self.path("b.glb"), self.path("c.glb"), "-n", 21,
+                                "-o", self.path("f", "f%02d.obj"), "--interp", "smooth", "--key-frames", "0,8,20",
+                                "--precision", 17, "--json")
+        self.assertEqual(len(json.loads(out)["parts"][0]["keys"]), 3)
+        for k, key in ((8, mid), (20, boxes)):
+            w = mf.read_obj(self.path("f", "f%02d.obj" % k))[0]
+            for i, (v, _, st, mv) in enumerate(key):
+                close(w[24 * i:24 * i + 24], apply(mv @ st, v), 1e-6, "frame %d box %d" % (k, i))
+        self.assert_ok(self.path("a.glb"), self.path("b.glb"), self.path("c.glb"), "-n", 21, "-o", self.path("anim.glb"),
+                       "--interp", "smooth", "--key-frames", "0,8,20")
+        self.validate(self.path("anim.glb"))
+
+    def test_part_errors_name_the_parts(self):
+        boxes = self.boxes(3)
+        self.write_boxes_gltf(self.path("s.gltf"), boxes, False)
+        self.write_boxes_gltf(self.path("e.gltf"), boxes[:2], True)
+        self.assert_fails(1, self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o", self.path("f", "f%d.obj"),
+                          "--match-parts", "name", says=["missing here: box2"])
+        self.assert_fails(1, self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o", self.path("f", "f%d.obj"),
+                          "--match-parts", "order", says=["has 2 parts", "has 3"])
+        big = [(v * 1.0, f, st, mv) for v, f, st, mv in boxes]
+        vb, fb = mf.box((2, 2, 2))
+        big[1] = (np.vstack([vb, vb[:1]]), fb, big[1][2], big[1][3])
+        self.write_boxes_gltf(self.path("e2.gltf"), big, True)
+        self.assert_fails(1, self.path("s.gltf"), self.path("e2.gltf"), "-n", 3, "-o", self.path("f", "f%d.obj"),
+                          says=["part 'box1' has 25 vertices, 'box1' of"])
+        self.assert_fails(2, self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o", self.path("f", "f%d.obj"),
+                          "--parts", "bits")
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
