@@ -60,6 +60,9 @@ motion_plan::motion_plan(const mesh& start, std::vector<part> parts, std::vector
   fit_parts(warnings);
   group_parts();
   for (body& b : bodies_) make_body(b, settings);
+  vertex_body_.assign(start.positions.size(), 0);
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    for (const std::uint32_t v : bodies_[b].vertices) vertex_body_[v] = std::uint32_t(b);
 }
 
 void motion_plan::fit_parts(std::vector<std::string>& warnings) {

@@ -83,6 +83,8 @@ class motion_plan {
   const posetween::fit_result<double>& part_fit(std::size_t p, std::size_t j) const { return part_fits_[p][j]; }
   /// The body that part p moves with.
   std::size_t body_of(std::size_t p) const { return body_of_[p]; }
+  /// The body of each vertex of START.
+  const std::vector<std::uint32_t>& vertex_bodies() const { return vertex_body_; }
   /// Throws run_error for the first part whose rms exceeds the tolerance.
   void check_rigidity() const;
   double diagonal() const { return diagonal_; }
@@ -120,6 +122,7 @@ class motion_plan {
   double diagonal_ = 0, tolerance_ = 0, relative_tolerance_ = 0;
   std::vector<std::vector<posetween::fit_result<double>>> part_fits_;  // [part][key]
   std::vector<std::size_t> body_of_;
+  std::vector<std::uint32_t> vertex_body_;
   std::vector<body> bodies_;
 };
 

@@ -215,6 +215,7 @@ output_spec output_spec_of(const settings& s) {
   o.numbers = number_format{s.precision};
   o.threads = s.threads;
   o.show_progress = !s.quiet && !s.json;
+  o.keep_obj_lines = s.parts != "whole";
   return o;
 }
 

@@ -9,6 +9,7 @@
 #include "console.hpp"
 #include "encode_gltf.hpp"
 #include "encode_gltf_scene.hpp"
+#include "obj_template.hpp"
 #include "parts.hpp"
 
 namespace tween {
@@ -74,11 +75,16 @@ void write_animation(const motion_plan& plan, const mesh& start, const output_sp
 /// grow with the number of frames.
 class sequence_writer {
  public:
-  sequence_writer(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
-                  const std::atomic<bool>& interrupted)
+  sequence_writer(const motion_plan& plan, const mesh& start, const std::string& start_path, const output_spec& spec,
+                  output_set& outputs, const std::atomic<bool>& interrupted)
       : plan_(plan), start_(start), spec_(spec), outputs_(outputs), interrupted_(interrupted),
         layout_(is_gltf(spec.format) ? make_gltf_layout(start) : gltf_layout{}),
-        count_(spec.last - spec.first + 1) {}
+        count_(spec.last - spec.first + 1) {
+    if (spec.format == mesh_format::obj && spec.keep_obj_lines && format_of(start_path) == mesh_format::obj) {
+      obj_template t(start_path, start.positions.size(), spec.path);
+      if (t.worth_keeping()) template_.emplace(std::move(t));
+    }
+  }
 
   void run() {
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -102,13 +108,20 @@ class sequence_writer {
  private:
   void work() {
     std::vector<vec3d> pos, nrm;
+    std::vector<posetween::mat3<double>> rotations;
     std::string bytes;
     for (;;) {
       const long i = next_++;
       if (i >= count_ || failed_ || interrupted_) return;
       try {
         plan_.frame(spec_.first + i, pos, nrm);
-        if (is_gltf(spec_.format))
+        if (template_) {
+          rotations.clear();
+          for (std::size_t b = 0; b < plan_.bodies().size(); ++b)
+            rotations.push_back(plan_.pose(b, spec_.first + i).rotation.matrix());
+          const auto& owner = plan_.vertex_bodies();
+          template_->encode(bytes, pos, [&](std::uint32_t v) { return rotations[owner[v]]; }, spec_.numbers);
+        } else if (is_gltf(spec_.format))
           encode_gltf_frame(bytes, spec_.format == mesh_format::glb, layout_, pos, nrm);
         else
           encode_mesh(bytes, spec_.format, start_, pos, nrm, spec_.numbers);
@@ -129,6 +142,7 @@ class sequence_writer {
   output_set& outputs_;
   const std::atomic<bool>& interrupted_;
   const gltf_layout layout_;
+  std::optional<obj_template> template_;
   const long count_;
   std::atomic<long> next_{0}, done_{0};
   std::atomic<bool> failed_{false};
@@ -174,7 +188,7 @@ void write_frames(const motion_plan& plan, const scene& start, const std::string
   else if (!spec.pattern)
     write_animation(plan, start.geometry, spec, outputs, interrupted);
   else
-    sequence_writer(plan, start.geometry, spec, outputs, interrupted).run();
+    sequence_writer(plan, start.geometry, start_path, spec, outputs, interrupted).run();
 }
 
 }  // namespace tween

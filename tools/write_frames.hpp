@@ -32,6 +32,9 @@ struct output_spec {
   double fps = 24;
   number_format numbers;
   unsigned threads = 0;  ///< 0: one per core
+  /// OBJ frames of an OBJ START keep START's own lines (materials,
+  /// objects, groups) when it has any; off: plain frames, as one body.
+  bool keep_obj_lines = true;
   bool show_progress = false;
 };
 

@@ -913,8 +913,8 @@ class scenes(cli_case):
             a, b = w[:24], w[24:48]
             # The two halves of the pair turn about one pivot: the gap between them is kept.
             close(np.linalg.norm(a.mean(axis=0) - b.mean(axis=0)), 1.5, 1e-5, "frame %d" % k)
-        # --parts whole: the same frames as the same mesh without its 'o' lines.
-        plain = [l for l in open(self.path("s.obj")) if not l.startswith("o ")]
+        # --parts whole: the same frames as the same mesh without its o, mtllib and usemtl lines.
+        plain = [l for l in open(self.path("s.obj")) if not l.startswith(("o ", "mtllib", "usemtl"))]
         open(self.path("s_plain.obj"), "w").writelines(plain)
         moved_whole = [l for l in open(self.path("s.obj"))]
         with open(self.path("e_whole.obj"), "w") as out_f:  # one rigid motion for everything
@@ -930,6 +930,47 @@ class scenes(cli_case):
             self.assertEqual(open(self.path("w", "f%d.obj" % k), "rb").read(), open(self.path("p", "f%d.obj" % k), "rb").read())
         # Without parts the scene is not one rigid body.
         self.assert_fails(1, self.path("s.obj"), self.path("e.obj"), "-n", 4, "-o", self.path("x", "f%d.obj"),
+                          "--parts", "whole", says=["not a rigid motion"])
+
+    def test_obj_frames_keep_the_start_file_and_its_materials(self):
+        v, f = mf.box()
+        os.makedirs(self.path("in"))
+        open(self.path("in", "boxes.mtl"), "w").write("newmtl red\nKd 1 0 0\nmap_Kd red.png\nnewmtl blue\nKd 0 0 1\n")
+        moves = [rigid_motion([0, 0, 1.0], [1, 2, 3]), rigid_motion([1.0, 0, 0], [0, -2, 0])]
+        def write(path, moved):
+            with open(path, "w") as out:
+                out.write("# two boxes\nmtllib boxes.mtl\n")
+                for i in range(2):
+                    p = v + [3 * i, 0, 0]
+                    p = apply(moves[i], p) if moved else p
+                    out.write("o box%d\n" % i)
+                    for x in p:
+                        out.write("v %.17g %.17g %.17g\n" % tuple(x))
+                    out.write("vn 0 0 1\nvt 0.5 0.5\nusemtl %s\ns off\n" % ("red", "blue")[i])
+                    for tri in f:
+                        out.write("f %s\n" % " ".join("%d/%d/%d" % (24 * i + t + 1, i + 1, i + 1) for t in tri))
+        write(self.path("in", "s.obj"), False)
+        write(self.path("in", "e.obj"), True)
+        self.assert_ok(self.path("in", "s.obj"), self.path("in", "e.obj"), "-n", 5, "-o", self.path("out", "f%d.obj"))
+        start = open(self.path("in", "s.obj")).read().splitlines()
+        for k in range(5):
+            lines = open(self.path("out", "f%d.obj" % k)).read().splitlines()
+            self.assertEqual(len(lines), len(start))
+            for a, b in zip(start, lines):
+                if a.startswith("mtllib"):
+                    self.assertEqual(b, "mtllib ../in/boxes.mtl")  # resolves from the frames' folder
+                    self.assertTrue(os.path.exists(os.path.join(self.path("out"), b.split()[1])))
+                elif not a.startswith(("v ", "vn ")):
+                    self.assertEqual(a, b)
+            # Each box's normal turned with it.
+            normals = [list(map(float, l.split()[1:])) for l in lines if l.startswith("vn ")]
+            t = k / 4
+            for i in range(2):
+                want = Rotation.from_rotvec(Rotation.from_matrix(moves[i][:3, :3]).as_rotvec() * t).apply([0, 0, 1])
+                close(normals[i], want, 2e-6, "frame %d normal %d" % (k, i))
+        close(mf.read_obj(self.path("out", "f4.obj"))[0], mf.read_obj(self.path("in", "e.obj"))[0], 2e-6)
+        # --parts whole writes plain frames, as one body (here: not rigid).
+        self.assert_fails(1, self.path("in", "s.obj"), self.path("in", "e.obj"), "-n", 5, "-o", self.path("w", "f%d.obj"),
                           "--parts", "whole", says=["not a rigid motion"])
 
     def test_components_split_single_mesh_formats(self):
