@@ -58,8 +58,10 @@ motion_plan::motion_plan(const mesh& start, std::vector<part> parts, std::vector
   for (std::size_t j = 0; j < keys.size(); ++j)
     keys_.push_back({keys[j].path, settings.key_frames[j], std::move(keys[j].positions), std::move(keys[j].normals)});
   fit_parts(warnings);
-  group_parts();
-  for (body& b : bodies_) make_body(b, settings);
+  if (!follow_hierarchy(settings)) {
+    group_parts();
+    for (body& b : bodies_) make_body(b, settings);
+  }
   vertex_body_.assign(start.positions.size(), 0);
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     for (const std::uint32_t v : bodies_[b].vertices) vertex_body_[v] = std::uint32_t(b);
@@ -130,6 +132,35 @@ void motion_plan::group_parts() {
   }
 }
 
+posetween::path_options<double> motion_plan::path_options(const plan_settings& settings) const {
+  posetween::path_options<double> o;
+  o.kind = settings.interp;
+  o.segment_motion = settings.motion;
+  o.ends = settings.ends;
+  o.ease = settings.ease;
+  o.turns = settings.turns;
+  return o;
+}
+
+/// d = X^-1(key) - START for every key of body b, computed about the pivot
+/// as R^T (key - X(c)) - (p - c); and whether the body stays still.
+void motion_plan::residuals(body& b, const std::vector<vec3d>& from) {
+  b.keys[0].residual.assign(from.size(), vec3d(0));
+  b.still = true;
+  for (std::size_t j = 1; j < keys_.size(); ++j) {
+    key_fit& k = b.keys[j];
+    const std::vector<vec3d> to = gather(keys_[j].positions, b.vertices);
+    b.still = b.still && from == to;
+    const posetween::mat3<double> rt = glm::transpose(k.fit.transform.rotation.matrix());
+    const vec3d xc = k.fit.transform.apply(b.pivot);
+    k.residual.resize(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      k.residual[i] = rt * (to[i] - xc) - b.local[i];
+      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(k.residual[i]));
+    }
+  }
+}
+
 void motion_plan::make_body(body& b, const plan_settings& settings) {
   const std::vector<vec3d> from = gather(start_.positions, b.vertices);
   b.pivot = settings.pivot ? *settings.pivot : centroid(from);
@@ -138,8 +169,6 @@ void motion_plan::make_body(body& b, const plan_settings& settings) {
   b.keys.resize(keys_.size());
   b.keys[0].fit = part_fits_[b.parts[0]][0];
   b.keys[0].fit.transform = rigidd::identity();
-  b.keys[0].residual.assign(from.size(), vec3d(0));
-  b.still = true;
   for (std::size_t j = 1; j < keys_.size(); ++j) {
     key_fit& k = b.keys[j];
     const std::vector<vec3d> to = gather(keys_[j].positions, b.vertices);
@@ -149,29 +178,16 @@ void motion_plan::make_body(body& b, const plan_settings& settings) {
       k.fit.transform = rigidd::identity();
       k.fit.rms = k.fit.max_error = 0;
     }
-    b.still = b.still && from == to;
-    // d = X^-1(key) - START, computed about the pivot as R^T (key - X(c)) - (p - c).
-    const posetween::mat3<double> rt = glm::transpose(k.fit.transform.rotation.matrix());
-    const vec3d xc = k.fit.transform.apply(b.pivot);
-    k.residual.resize(from.size());
-    for (std::size_t i = 0; i < from.size(); ++i) {
-      k.residual[i] = rt * (to[i] - xc) - b.local[i];
-      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(k.residual[i]));
-    }
   }
+  residuals(b, from);
   std::vector<rigidd> poses;
   std::vector<double> times;
   for (std::size_t j = 0; j < keys_.size(); ++j) {
     poses.push_back(b.keys[j].fit.transform);
     times.push_back(double(keys_[j].frame));
   }
-  posetween::path_options<double> o;
-  o.kind = settings.interp;
-  o.segment_motion = settings.motion;
+  posetween::path_options<double> o = path_options(settings);
   o.pivot = b.pivot;
-  o.ends = settings.ends;
-  o.ease = settings.ease;
-  o.turns = settings.turns;
   b.path = posetween::make_path(poses, times, o);
   if (!b.path) {
     const std::string who = bodies_.size() > 1 ? " (" + b.name + ")" : std::string();
@@ -180,6 +196,51 @@ void motion_plan::make_body(body& b, const plan_settings& settings) {
                                 : std::string("cannot build the path: ") + posetween::to_string(b.path.status());
     throw run_error(keys_.front().path + " ... " + keys_.back().path + who + ": " + why);
   }
+}
+
+/// Hierarchy mode, when the keys share START's glTF node hierarchy and every
+/// part's mesh is the same in every key (its vertices follow its node's
+/// world motion within the tolerance): one body per part, moved by its
+/// node's world motion. False (and nothing changed) otherwise.
+bool motion_plan::follow_hierarchy(const plan_settings& settings) {
+  if (!settings.hierarchy || parts_.size() < 2) return false;
+  for (const part& p : parts_)
+    if (p.node < 0) return false;
+  std::vector<std::string> paths;
+  std::vector<double> times;
+  for (const auto& k : keys_) {
+    paths.push_back(k.path);
+    times.push_back(double(k.frame));
+  }
+  posetween::path_options<double> o = path_options(settings);
+  node_tracks tracks(*settings.hierarchy, paths, times, parts_, start_.positions, o);
+  std::vector<body> bodies(parts_.size());
+  for (std::size_t p = 0; p < parts_.size(); ++p) {
+    body& b = bodies[p];
+    b.name = parts_[p].name;
+    b.parts = {p};
+    b.vertices = parts_[p].vertices;
+    const std::vector<vec3d> from = gather(start_.positions, b.vertices);
+    b.pivot = centroid(from);
+    b.local.resize(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) b.local[i] = from[i] - b.pivot;
+    b.keys.resize(keys_.size());
+    b.keys[0].fit = part_fits_[p][0];
+    b.keys[0].fit.transform = rigidd::identity();
+    for (std::size_t j = 1; j < keys_.size(); ++j) {
+      key_fit& k = b.keys[j];
+      k.fit = part_fits_[p][j];
+      k.fit.transform = tracks.key_motion(std::size_t(parts_[p].node), j);
+      k.fit.rms = rms_under(k.fit.transform, from, gather(keys_[j].positions, b.vertices));
+      if (k.fit.rms > tolerance_) return false;  // the mesh itself changed: fit the world motions instead
+    }
+    residuals(b, from);
+  }
+  tracks_.emplace(std::move(tracks));
+  bodies_ = std::move(bodies);
+  body_of_.resize(parts_.size());
+  for (std::size_t p = 0; p < parts_.size(); ++p) body_of_[p] = p;
+  return true;
 }
 
 void motion_plan::check_rigidity() const {
@@ -197,7 +258,9 @@ void motion_plan::check_rigidity() const {
 }
 
 rigidd motion_plan::pose(std::size_t b, long k) const {
-  return bodies_[b].still ? rigidd::identity() : bodies_[b].path.at(double(k));
+  if (bodies_[b].still) return rigidd::identity();
+  if (tracks_) return tracks_->world_motion(std::size_t(parts_[bodies_[b].parts[0]].node), double(k));
+  return bodies_[b].path.at(double(k));
 }
 
 motion_plan::place motion_plan::locate(long k) const {
@@ -222,7 +285,7 @@ void motion_plan::body_frame(const body& b, const place& p, long k, std::vector<
       if (v < nrm.size()) nrm[v] = start_.normals[v];
     return;
   }
-  const rigidd x = b.path.at(double(k));
+  const rigidd x = tracks_ ? pose(std::size_t(&b - bodies_.data()), k) : b.path.at(double(k));
   const posetween::mat3<double> r = x.rotation.matrix();
   const vec3d center = x.apply(b.pivot);
   const std::vector<vec3d>& d0 = b.keys[p.segment].residual;

@@ -25,6 +25,7 @@
 #include <posetween/path.hpp>
 
 #include "match.hpp"
+#include "node_motion.hpp"
 #include "scene.hpp"
 
 namespace tween {
@@ -42,6 +43,9 @@ struct plan_settings {
   std::vector<int> turns;            ///< per segment, or empty
   std::optional<vec3d> pivot;        ///< nothing: the centroid of each body's START vertices
   double tolerance = 1e-4;           ///< largest rms, relative to START's bounding-box diagonal
+  /// Every key's glTF nodes in START's order, when they share START's
+  /// hierarchy (node_motion.hpp): then nodes move in their parents' frames.
+  std::optional<std::vector<std::vector<scene_node>>> hierarchy;
 };
 
 /// One key pose of the whole scene.
@@ -93,6 +97,10 @@ class motion_plan {
 
   /// Body b's pose at frame k (START's coordinates to the world).
   rigidd pose(std::size_t b, long k) const;
+  /// True when nodes move in their parents' frames (node_motion.hpp).
+  bool by_hierarchy() const { return tracks_.has_value(); }
+  /// In hierarchy mode, the world motion of glTF node n at frame k.
+  rigidd node_pose(std::size_t n, long k) const { return tracks_->world_motion(n, double(k)); }
   /// Positions and normals of every vertex at frame k.
   void frame(long k, std::vector<vec3d>& positions, std::vector<vec3d>& normals) const;
 
@@ -113,6 +121,9 @@ class motion_plan {
   void fit_parts(std::vector<std::string>& warnings);
   void group_parts();
   void make_body(body& b, const plan_settings& settings);
+  posetween::path_options<double> path_options(const plan_settings& settings) const;
+  bool follow_hierarchy(const plan_settings& settings);
+  void residuals(body& b, const std::vector<vec3d>& from);
   void body_frame(const body& b, const place& p, long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const;
 
   const mesh& start_;
@@ -124,6 +135,7 @@ class motion_plan {
   std::vector<std::size_t> body_of_;
   std::vector<std::uint32_t> vertex_body_;
   std::vector<body> bodies_;
+  std::optional<node_tracks> tracks_;
 };
 
 }  // namespace tween

@@ -224,6 +224,7 @@ struct poses {
   scene start;
   std::vector<part> parts;
   std::vector<matched_pose> keys;
+  std::vector<std::vector<scene_node>> nodes;  // of every pose after START (glTF)
 };
 
 poses read_poses(const settings& s, messages& say) {
@@ -237,6 +238,7 @@ poses read_poses(const settings& s, messages& say) {
   for (std::size_t i = 0; i < s.inputs.size(); ++i) {
     scene pose = read_scene(s.inputs[i]);
     for (const auto& w : pose.warnings) say.warn(s.inputs[i] + ": " + w);
+    if (i > 0) out.nodes.push_back(pose.nodes);
     const std::string stem = std::filesystem::path(s.inputs[i]).stem().string();
     if (i == 0) {
       out.start = std::move(pose);
@@ -272,9 +274,12 @@ void describe_fits(const motion_plan& plan, std::size_t vertices, const messages
       std::size_t still = 0;
       for (std::size_t p = 0; p < plan.parts().size(); ++p) worst = std::max(worst, plan.part_fit(p, j).rms);
       for (const body& b : plan.bodies()) still += b.still ? 1 : 0;
-      say.info(head + std::to_string(plan.parts().size()) + " parts (" + std::to_string(vertices) + " vertices) in " +
-               std::to_string(plan.bodies().size()) + " rigid bodies, " + std::to_string(still) +
-               " of them still; largest part rms " + fmt(worst, 3) + " (tolerance " + fmt(plan.tolerance(), 3) + ")");
+      const std::string how = plan.by_hierarchy()
+                                  ? " moved through their node hierarchy, "
+                                  : " in " + std::to_string(plan.bodies().size()) + " rigid bodies, ";
+      say.info(head + std::to_string(plan.parts().size()) + " parts (" + std::to_string(vertices) + " vertices)" + how +
+               std::to_string(still) + " still; largest part rms " + fmt(worst, 3) + " (tolerance " +
+               fmt(plan.tolerance(), 3) + ")");
       continue;
     }
     const auto& fit = plan.bodies()[0].keys[j].fit;
@@ -373,8 +378,10 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
   poses in = read_poses(s, say);
   const scene& start = in.start;
 
+  plan_settings how = motion;
+  if (s.parts == "auto") how.hierarchy = shared_hierarchy(start.nodes, in.nodes);
   std::vector<std::string> warnings;
-  const motion_plan plan(start.geometry, std::move(in.parts), std::move(in.keys), motion, warnings);
+  const motion_plan plan(start.geometry, std::move(in.parts), std::move(in.keys), how, warnings);
   report_fit(plan, report);
   plan.check_rigidity();
   for (const auto& w : warnings) say.warn(w);

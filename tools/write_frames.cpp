@@ -50,10 +50,15 @@ void write_scene_animation(const motion_plan& plan, const scene& start, const st
   scene_motion motion;
   motion.motions.resize(start.nodes.size());
   for (long k = spec.first; k <= spec.last; ++k) motion.times.push_back(double(k) / spec.fps);
-  for (std::size_t p = 0; p < plan.parts().size(); ++p) {
-    const std::size_t b = plan.body_of(p);
-    auto& m = motion.motions[std::size_t(plan.parts()[p].node)];
-    for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
+  if (plan.by_hierarchy()) {  // every node follows its own track
+    for (std::size_t n = 0; n < start.nodes.size(); ++n)
+      for (long k = spec.first; k <= spec.last; ++k) motion.motions[n].push_back(plan.node_pose(n, k));
+  } else {  // mesh nodes move with their bodies; the rest keep their local transforms
+    for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+      const std::size_t b = plan.body_of(p);
+      auto& m = motion.motions[std::size_t(plan.parts()[p].node)];
+      for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
+    }
   }
   std::string bytes;
   encode_gltf_scene(bytes, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);

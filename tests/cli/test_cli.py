@@ -883,6 +883,66 @@ class scenes(cli_case):
         for i in (0, 1):
             close(got[i], want[i], 2e-5, "node %d" % i)
 
+    def arm_and_hand(self, hand_turn, arm_turn=1.4, hand_scale=1.0, group=False):
+        """An arm (a long box) turning about z, a hand at its tip turning in
+        the arm's frame; with `group`, both under an empty node that moves."""
+        from scipy.spatial.transform import Rotation as R
+        v, f = mf.box((0.5, 3, 0.5))
+        hv, hf = mf.box((1, 0.6, 0.3))
+        q = lambda rv: R.from_rotvec(rv).as_quat().tolist()
+        def nodes(moved):
+            arm = {"name": "arm", "mesh": 0, "children": [1], "rotation": q([0, 0, arm_turn if moved else 0])}
+            hand = {"name": "hand", "mesh": 1, "translation": [0.5, 1.8, 0],
+                    "rotation": q([hand_turn if moved else 0, 0, 0]), "scale": [hand_scale if moved else 1] * 3}
+            if not group:
+                return [arm, hand]
+            return [arm, hand, {"name": "group", "children": [0], "translation": [4, 0, 0] if moved else [0, 0, 0],
+                                "rotation": q([0, 0.7 if moved else 0, 0])}]
+        roots = [2] if group else [0]
+        for name, moved in (("s.gltf", False), ("e.gltf", True)):
+            mf.write_gltf_scene(self.path(name), nodes(moved), roots, [(v, f, None, None), (hv, hf, None, None)])
+        return len(v)
+
+    def test_a_child_moves_in_its_parents_frame(self):
+        n_arm = self.arm_and_hand(1.2)
+        n = 9
+        _, err = self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", n, "-o", self.path("f", "f%d.obj"),
+                                "--precision", 17)
+        self.assertIn("moved through their node hierarchy", err)
+        frames = [mf.read_obj(self.path("f", "f%d.obj" % k))[0] for k in range(n)]
+        # The hand's centroid, seen from the arm, moves on a straight line:
+        # it turns with the arm instead of cutting across in the world.
+        arm0 = frames[0][:n_arm]
+        seen = []
+        for w in frames:
+            r, _ = kabsch(arm0, w[:n_arm])
+            seen.append(r.inv().apply(w[n_arm:].mean(axis=0) - w[:n_arm].mean(axis=0)))
+        for k in range(n):
+            close(seen[k], seen[0] + (seen[-1] - seen[0]) * k / (n - 1), 1e-9, "frame %d" % k)
+        # The animated glTF animates each node in its parent's frame.
+        self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", n, "-o", self.path("anim.glb"))
+        self.validate(self.path("anim.glb"))
+        doc, _ = mf.read_glb(self.path("anim.glb"))
+        self.assertEqual(sorted({c["target"]["node"] for c in doc["animations"][0]["channels"]}), [0, 1])
+
+    def test_a_moving_empty_group_carries_its_parts(self):
+        n_arm = self.arm_and_hand(0.0, arm_turn=0.0, group=True)
+        self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", 5, "-o", self.path("anim.gltf"))
+        self.validate(self.path("anim.gltf"))
+        doc = json.load(open(self.path("anim.gltf")))
+        self.assertEqual({c["target"]["node"] for c in doc["animations"][0]["channels"]}, {2})  # only the group
+        self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", 5, "-o", self.path("f", "f%d.obj"))
+        start = mf.read_obj(self.path("f", "f0.obj"))[0]
+        for k in range(5):
+            w = mf.read_obj(self.path("f", "f%d.obj" % k))[0]
+            _, rms = kabsch(start, w)  # arm and hand move as one rigid body
+            self.assertLess(rms, 1e-5)
+
+    def test_a_node_whose_scale_changes_is_refused(self):
+        self.arm_and_hand(0.5, hand_scale=1.5)
+        self.assert_fails(1, self.path("s.gltf"), self.path("e.gltf"), "-n", 5, "-o", self.path("f", "f%d.obj"),
+                          says=["node 'hand' changes its scale", "not a rigid motion"])
+
     def test_obj_objects_that_move_together_stay_together(self):
         rng = np.random.default_rng(3)
         v, f = mf.box()
