@@ -69,7 +69,7 @@ TEST_CASE("write_frames: a sequence through an output set, committed together", 
   output_set outputs({});
   outputs.plan(output_paths(spec));
   const std::atomic<bool> interrupted{false};
-  write_frames(plan, scene{m, {}, {}, {}}, "start.obj", spec, outputs, interrupted);
+  write_frames(plan, scene{m, {}, {}, {}}, "start.ply", spec, outputs, interrupted);  // not an OBJ: plain frames
   CHECK_FALSE(std::filesystem::exists(d / "f_2.obj"));  // not before commit
   outputs.commit();
   CHECK(slurp(d / "f_2.obj") == "# posetween frame\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0.25\nf 1 2 3 4\n");
