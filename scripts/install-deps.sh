@@ -22,7 +22,8 @@ fi
 
 packages=(build-essential cmake pkg-config
           libglm-dev libopenmesh-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev
-          catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy)
+          catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy
+          assimp-testmodels)  # outside models for the tests (Khronos glTF samples)
 # Node.js runs the glTF validator in the tests; keep a Node the machine already has.
 command -v node >/dev/null || packages+=(nodejs)
 command -v npm >/dev/null || packages+=(npm)

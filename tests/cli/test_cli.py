@@ -943,6 +943,40 @@ class scenes(cli_case):
         self.assert_fails(1, self.path("s.gltf"), self.path("e.gltf"), "-n", 5, "-o", self.path("f", "f%d.obj"),
                           says=["node 'hand' changes its scale", "not a rigid motion"])
 
+    def test_exploded_view_of_an_outside_model(self):
+        # Khronos' 2CylinderEngine from Debian's assimp-testmodels: 82 nodes,
+        # 34 materials; every part pushed out and turned.
+        engine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"
+        if not os.path.exists(engine):
+            self.skipTest("assimp-testmodels is not installed")
+        make = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "demos", "make_exploded_engine.py")
+        subprocess.run([sys.executable, make, engine, self.path("end.glb")], check=True)
+        n = 12
+        out, _ = self.assert_ok(engine, self.path("end.glb"), "-n", n, "-o", self.path("exploded.glb"), "--json")
+        self.assertEqual(len(json.loads(out)["parts"]), 67)
+        self.validate(self.path("exploded.glb"))
+        doc, buffers = mf.load_gltf(self.path("exploded.glb"))
+        start, start_buffers = mf.load_gltf(engine)
+        self.assertEqual(len(doc["materials"]), 34)
+        self.assertEqual(doc["materials"], start["materials"])
+        self.assertEqual(doc["meshes"], start["meshes"])
+        self.assertEqual(buffers[0][:len(start_buffers[0])], start_buffers[0])  # START's bytes, then the animation's
+        a = doc["animations"][0]
+        samples = {(c["target"]["node"], c["target"]["path"]): mf.accessor_of(doc, buffers, a["samplers"][c["sampler"]]["output"])
+                   for c in a["channels"]}
+        local = {}
+        for i, node in enumerate(doc["nodes"]):
+            if (i, "rotation") in samples:
+                m = np.eye(4)
+                m[:3, :3] = Rotation.from_quat(samples[(i, "rotation")][-1]).as_matrix() * np.array(node.get("scale", [1, 1, 1]))
+                m[:3, 3] = samples[(i, "translation")][-1]
+                local[i] = m
+        got = mf.node_world_matrices(doc, local)
+        want = mf.node_world_matrices(mf.read_glb(self.path("end.glb"))[0])
+        size = max(np.abs(w[:3, 3]).max() for w in want.values())
+        for i in want:
+            close(got[i], want[i], 1e-5 * size + 1e-6, "node %d" % i)
+
     def test_obj_objects_that_move_together_stay_together(self):
         rng = np.random.default_rng(3)
         v, f = mf.box()

@@ -34,6 +34,64 @@ def decode(path, size=64):
     return np.frombuffer(raw, np.uint8).reshape(-1, size, size, 3).astype(float)
 
 
+class scene_import(unittest.TestCase):
+    """A scene of parts (an arm with a hand on it, and a box on its own)
+    through tween_cli, imported by Blender's own glTF importer: every
+    object's world matrix at a few frames is the pose the animation says."""
+
+    def test_world_matrices_in_blender(self):
+        import json
+        import sys
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "cli"))
+        import meshfiles as mf
+        from scipy.spatial.transform import Rotation as R
+
+        d = tempfile.mkdtemp(prefix="posetween_scene_")
+        try:
+            v, f = mf.box((0.5, 3, 0.5))
+            q = lambda rv: R.from_rotvec(rv).as_quat().tolist()
+            def nodes(moved):
+                return [{"name": "arm", "mesh": 0, "children": [1], "rotation": q([0, 0, 1.3 if moved else 0])},
+                        {"name": "hand", "mesh": 0, "translation": [0, 2, 0], "rotation": q([0.9 if moved else 0, 0, 0])},
+                        {"name": "box", "mesh": 0, "translation": [4, 0, 0] if not moved else [2, 3, -1],
+                         "rotation": q([0, 2.0 if moved else 0, 0])}]
+            for name, moved in (("s.gltf", False), ("e.gltf", True)):
+                mf.write_gltf_scene(os.path.join(d, name), nodes(moved), [0, 2], [(v, f, None, None)])
+            anim, fps, n = os.path.join(d, "anim.glb"), 24, 9
+            subprocess.run([CLI, os.path.join(d, "s.gltf"), os.path.join(d, "e.gltf"), "-n", str(n), "-o", anim,
+                            "--fps", str(fps), "-q"], check=True)
+            frames = [0, 4, 8]
+            script = os.path.join(os.path.dirname(__file__), "world_matrices.py")
+            p = subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "-P", script, "--",
+                                anim, str(fps)] + [str(k) for k in frames], capture_output=True, text=True, timeout=600)
+            self.assertEqual(p.returncode, 0, p.stdout[-2000:] + p.stderr[-2000:])
+            got = json.loads([l for l in p.stdout.splitlines() if l.startswith("WORLD_MATRICES ")][0].split(" ", 1)[1])
+            doc, buffers = mf.load_gltf(anim)
+            a = doc["animations"][0]
+            samples = {}
+            for c in a["channels"]:
+                samples[(c["target"]["node"], c["target"]["path"])] = mf.accessor_of(doc, buffers, a["samplers"][c["sampler"]]["output"])
+            c = np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]], float)  # glTF Y-up -> Blender Z-up
+            for k in frames:
+                local = {}
+                for i, node in enumerate(doc["nodes"]):
+                    if (i, "rotation") not in samples:
+                        continue
+                    m = np.eye(4)
+                    m[:3, :3] = R.from_quat(samples[(i, "rotation")][k]).as_matrix() * np.array(node.get("scale", [1, 1, 1]))
+                    m[:3, 3] = samples[(i, "translation")][k]
+                    local[i] = m
+                want = mf.node_world_matrices(doc, local)
+                for i, node in enumerate(doc["nodes"]):
+                    blender_m = np.array(got[str(k)][node["name"]])
+                    np.testing.assert_allclose(blender_m, c @ want[i] @ c.T, rtol=0, atol=1e-4 * 6,
+                                               err_msg="%s at frame %d" % (node["name"], k))
+            # And the motion is real: the hand is elsewhere at the last frame.
+            self.assertGreater(np.abs(np.array(got["8"]["hand"]) - np.array(got["0"]["hand"])).max(), 0.5)
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+
 class render(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
