@@ -271,8 +271,12 @@ void encode_gltf_scene(std::string& out, bool binary, const std::string& start_p
   const int input = add.accessor(times, "SCALAR", 1, true);
   json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
   const auto local = local_transforms(nodes, motion);
+  // Nothing moves: the mesh nodes still get (constant) keys, so that the
+  // animation lasts its frames (a render of a still scene, a camera path).
+  bool any = false;
+  for (std::size_t n = 0; n < nodes.size(); ++n) any = any || (!local[n].empty() && moves(local[n], nodes[n].local));
   for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (local[n].empty() || !moves(local[n], nodes[n].local)) continue;
+    if (local[n].empty() || (any ? !moves(local[n], nodes[n].local) : nodes[n].mesh < 0)) continue;
     std::vector<float> tr, ro;
     posetween::quatd previous{0, 0, 0, 1};
     for (std::size_t k = 0; k < local[n].size(); ++k) {
@@ -304,7 +308,7 @@ void encode_gltf_scene(std::string& out, bool binary, const std::string& start_p
     }
   }
   // First: Blender plays only the first animation of a file.
-  if (!anim["channels"].empty()) doc["animations"].insert(doc["animations"].begin(), anim);
+  doc["animations"].insert(doc["animations"].begin(), anim);
   while (data.size() % 4) data.push_back('\0');
   doc["buffers"][std::size_t(buffer)]["byteLength"] = data.size();
   if (!binary) doc["buffers"][std::size_t(buffer)]["uri"] = "data:application/octet-stream;base64," + base64(data);

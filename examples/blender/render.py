@@ -41,8 +41,9 @@ def parse_args(argv):
     p.add_argument("--fps", type=float, default=None, help="frames per second (default: the animation's, else 24)")
     p.add_argument("--samples", type=int, default=32, help="render samples (Cycles, EEVEE; default 32)")
     p.add_argument("--engine", default="CYCLES", choices=["CYCLES", "EEVEE", "WORKBENCH"], help="default CYCLES (CPU)")
-    p.add_argument("--camera", default="auto", choices=["auto", "orbit"],
-                   help="auto: frame the whole motion from a fixed viewpoint; orbit: circle it once")
+    p.add_argument("--camera", default="auto",
+                   help="auto: frame the whole motion from a fixed viewpoint; orbit: circle it once; "
+                        "path:FILE.json: follow the camera keys in FILE (see the README)")
     p.add_argument("--frame-range", default=None, help="A:B, render only frames A to B (for render farms)")
     p.add_argument("--no-ground", action="store_true", help="no ground plane (and so no cast shadow)")
     return p.parse_args(argv)
@@ -135,6 +136,106 @@ def import_obj_sequence(pattern):
     return objs, (numbers[0], numbers[-1])
 
 
+# --- camera path -------------------------------------------------------------------
+
+def natural_spline(xs, ys):
+    """The natural cubic spline through (xs[i], ys[i]) (C2, zero curvature
+    at the ends), as a function of x; clamped to the ends outside."""
+    n = len(xs)
+    if n == 2:
+        return lambda x: ys[0] + (ys[1] - ys[0]) * min(1.0, max(0.0, (x - xs[0]) / (xs[1] - xs[0])))
+    h = [xs[i + 1] - xs[i] for i in range(n - 1)]
+    # Second derivatives m[i] from the tridiagonal system (Thomas algorithm).
+    a, b, c, d = [0.0] * n, [1.0] * n, [0.0] * n, [0.0] * n
+    for i in range(1, n - 1):
+        a[i], b[i], c[i] = h[i - 1], 2 * (h[i - 1] + h[i]), h[i]
+        d[i] = 6 * ((ys[i + 1] - ys[i]) / h[i] - (ys[i] - ys[i - 1]) / h[i - 1])
+    for i in range(1, n):
+        w = a[i] / b[i - 1]
+        b[i] -= w * c[i - 1]
+        d[i] -= w * d[i - 1]
+    m = [0.0] * n
+    m[n - 1] = d[n - 1] / b[n - 1]
+    for i in range(n - 2, -1, -1):
+        m[i] = (d[i] - c[i] * m[i + 1]) / b[i]
+
+    def at(x):
+        x = min(xs[-1], max(xs[0], x))
+        i = max(0, min(n - 2, next((k for k in range(n - 1) if x < xs[k + 1]), n - 2)))
+        t0, t1 = x - xs[i], xs[i + 1] - x
+        return (m[i] * t1 ** 3 + m[i + 1] * t0 ** 3) / (6 * h[i]) + (ys[i] / h[i] - m[i] * h[i] / 6) * t1 + \
+               (ys[i + 1] / h[i] - m[i + 1] * h[i] / 6) * t0
+    return at
+
+
+def read_camera_path(path):
+    """The keys of a camera path file: {"frames": [{"frame": F, "position":
+    [x, y, z], "look_at": [x, y, z]}, ...], "lens_mm": 35 or "yfov": radians},
+    in the coordinates of the input files (glTF's, Y up)."""
+    try:
+        with open(path) as f:
+            doc = json.load(f)
+    except OSError as e:
+        raise render_error("%s: cannot read the camera path: %s" % (path, e.strerror or e))
+    except ValueError as e:
+        raise render_error("%s: the camera path is not valid JSON: %s" % (path, e))
+    keys = doc.get("frames") if isinstance(doc, dict) else None
+    if not isinstance(keys, list) or len(keys) < 2:
+        raise render_error("%s: a camera path needs a 'frames' list of at least 2 keys" % path)
+
+    def number(v, what):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise render_error("%s: %s is not a finite number" % (path, what))
+        return float(v)
+
+    out = []
+    for i, k in enumerate(keys):
+        if not isinstance(k, dict) or not all(f in k for f in ("frame", "position", "look_at")):
+            raise render_error("%s: key %d needs 'frame', 'position' and 'look_at'" % (path, i))
+        vecs = []
+        for field in ("position", "look_at"):
+            v = k[field]
+            if not isinstance(v, list) or len(v) != 3:
+                raise render_error("%s: key %d: '%s' is not [x, y, z]" % (path, i, field))
+            vecs.append([number(c, "key %d's %s" % (i, field)) for c in v])
+        frame = number(k["frame"], "key %d's frame" % i)
+        if out and frame <= out[-1][0]:
+            raise render_error("%s: key %d: frames must increase (%g after %g)" % (path, i, frame, out[-1][0]))
+        out.append((frame, vecs[0], vecs[1]))
+    lens = doc.get("lens_mm")
+    yfov = doc.get("yfov")
+    if lens is not None and (number(lens, "lens_mm") <= 0):
+        raise render_error("%s: lens_mm must be > 0" % path)
+    if yfov is not None and not 0 < number(yfov, "yfov") < math.pi:
+        raise render_error("%s: yfov must be in (0, pi) radians" % path)
+    return out, lens, yfov
+
+
+def follow_camera_path(cam, target, path, frames):
+    """Keys the camera and its look-at point on every frame, from natural
+    cubic splines through the file's keys (no corners at the keys)."""
+    keys, lens, yfov = read_camera_path(path)
+    to_blender = lambda v: Vector((v[0], -v[2], v[1]))  # glTF Y up -> Blender Z up, as the importers do
+    times = [k[0] for k in keys]
+    pos = [natural_spline(times, [to_blender(k[1])[c] for k in keys]) for c in range(3)]
+    look = [natural_spline(times, [to_blender(k[2])[c] for k in keys]) for c in range(3)]
+    if yfov is not None:
+        cam.data.sensor_fit = "VERTICAL"
+        cam.data.angle_y = yfov
+    elif lens is not None:
+        cam.data.lens = lens
+    cam.parent = None
+    for f in range(frames[0], frames[1] + 1):
+        cam.location = Vector([p(f) for p in pos])
+        target.location = Vector([q(f) for q in look])
+        cam.keyframe_insert("location", frame=f)
+        target.keyframe_insert("location", frame=f)
+    # Far enough for the ground plane's horizon; near enough for depth precision.
+    far = max((Vector(k[1]) - Vector(k[2])).length for k in keys)
+    cam.data.clip_start = max(far / 1000, 1e-4)
+    cam.data.clip_end = far * 500
+
+
 # --- scene -------------------------------------------------------------------------
 
 def motion_bounds(objs, frames):
@@ -218,7 +319,9 @@ def build_scene(objs, frames, args, width, height):
     track.target = target
     track.track_axis = "TRACK_NEGATIVE_Z"
     track.up_axis = "UP_Y"
-    if args.camera == "orbit":
+    if args.camera.startswith("path:"):
+        follow_camera_path(cam, target, args.camera[5:], frames)
+    elif args.camera == "orbit":
         # Circle once over the frame range: parent to the turning target.
         cam.parent = target
         cam.location = direction * distance
@@ -292,6 +395,10 @@ def main():
     if not m or int(m.group(1)) < 2 or int(m.group(2)) < 2:
         raise render_error("--resolution: '%s' is not WxH" % args.resolution)
     width, height = int(m.group(1)), int(m.group(2))
+    if args.camera not in ("auto", "orbit") and not args.camera.startswith("path:"):
+        raise render_error("--camera: '%s' is not auto, orbit or path:FILE.json" % args.camera)
+    if args.camera.startswith("path:"):
+        read_camera_path(args.camera[5:])  # refuse a bad file before any work
     out_ext = os.path.splitext(args.output)[1].lower()
     if out_ext not in (".mp4", ".gif", ".png"):
         raise render_error("%s: the output must end in .mp4, .gif or .png" % args.output)

@@ -6,6 +6,7 @@ ffprobe on PATH."""
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -29,9 +30,105 @@ def frame_count(path):
 
 
 def decode(path, size=64):
+    """The frames of a movie or image as floats; size is the side of a
+    square, or (height, width)."""
+    h, w = (size, size) if isinstance(size, int) else size
     raw = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"],
                          capture_output=True, check=True).stdout
-    return np.frombuffer(raw, np.uint8).reshape(-1, size, size, 3).astype(float)
+    return np.frombuffer(raw, np.uint8).reshape(-1, h, w, 3).astype(float)
+
+
+class sphere_demo(unittest.TestCase):
+    """The README's second demo (examples/demos/make_sphere_demo.py) at 64x36
+    and 12 frames: the movie's frames and rate, the camera path, and the
+    boxes where the key files put them, through Blender's own importer."""
+
+    @classmethod
+    def setUpClass(cls):
+        import json
+        cls.dir = tempfile.mkdtemp(prefix="posetween_sphere_")
+        make = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "demos", "make_sphere_demo.py")
+        subprocess.run([sys.executable, make, cls.dir], check=True)
+        cls.keys = [os.path.join(cls.dir, n + ".glb") for n in ("grid", "sphere", "formation")]
+        cls.anim = os.path.join(cls.dir, "anim.glb")
+        subprocess.run([CLI] + cls.keys + ["-n", "12", "--key-frames", "0,6,11", "--ease", "in-out", "--match-parts",
+                        "name", "-o", cls.anim, "--fps", "30", "-q"], check=True)
+        cam = json.load(open(os.path.join(cls.dir, "camera.json")))
+        for k in cam["frames"]:
+            k["frame"] = k["frame"] * 11 / 179
+        cls.camera = os.path.join(cls.dir, "camera12.json")
+        json.dump(cam, open(cls.camera, "w"))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_movie_frames_rate_and_a_moving_camera(self):
+        movie = os.path.join(self.dir, "sphere.mp4")
+        p = blender(self.anim, movie, "--resolution", "64x36", "--engine", "WORKBENCH", "--camera", "path:" + self.camera)
+        self.assertEqual(p.returncode, 0, p.stdout[-2000:] + p.stderr[-2000:])
+        self.assertEqual(frame_count(movie), 12)
+        rate = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries", "stream=r_frame_rate,codec_name",
+                               "-of", "csv=p=0", movie], capture_output=True, text=True, check=True).stdout.strip()
+        self.assertEqual(rate, "h264,30/1")
+        # A still scene (the grid twice) seen from the path: the camera moves.
+        still = os.path.join(self.dir, "still.glb")
+        subprocess.run([CLI, self.keys[0], self.keys[0], "-n", "12", "-o", still, "--fps", "30", "-q"], check=True)
+        frames = os.path.join(self.dir, "still", "f_####.png")
+        p = blender(still, frames, "--resolution", "64x36", "--engine", "WORKBENCH", "--camera", "path:" + self.camera)
+        self.assertEqual(p.returncode, 0, p.stdout[-2000:] + p.stderr[-2000:])
+        first = decode(os.path.join(self.dir, "still", "f_0000.png"), (36, 64))
+        last = decode(os.path.join(self.dir, "still", "f_0011.png"), (36, 64))
+        self.assertGreater(np.abs(first - last).mean(), 5)
+
+    def test_boxes_land_on_the_key_files(self):
+        import json
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "cli"))
+        import meshfiles as mf
+        script = os.path.join(os.path.dirname(__file__), "world_matrices.py")
+        p = subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "-P", script, "--",
+                            self.anim, "30", "0", "6", "11"], capture_output=True, text=True, timeout=600)
+        self.assertEqual(p.returncode, 0, p.stdout[-2000:] + p.stderr[-2000:])
+        got = json.loads([l for l in p.stdout.splitlines() if l.startswith("WORLD_MATRICES ")][0].split(" ", 1)[1])
+        size = 0
+        for frame, key in (("0", self.keys[0]), ("6", self.keys[1]), ("11", self.keys[2])):
+            doc, _ = mf.read_glb(key)
+            world = mf.node_world_matrices(doc)
+            for i, node in enumerate(doc["nodes"]):
+                size = max(size, np.abs(world[i][:3, 3]).max())
+            for i, node in enumerate(doc["nodes"]):
+                t = world[i][:3, 3]
+                want = np.array([t[0], -t[2], t[1]])  # glTF Y up -> Blender Z up
+                have = np.array(got[frame][node["name"]])[:3, 3]
+                np.testing.assert_allclose(have, want, rtol=0, atol=1e-4 * 2 * size, err_msg="%s at frame %s" % (node["name"], frame))
+
+    def test_camera_path_errors(self):
+        bad = {
+            "nojson": "{frames: [",
+            "short": '{"frames": [{"frame": 0, "position": [0, 0, 5], "look_at": [0, 0, 0]}]}',
+            "order": '{"frames": [{"frame": 5, "position": [0, 0, 5], "look_at": [0, 0, 0]},'
+                     ' {"frame": 5, "position": [1, 0, 5], "look_at": [0, 0, 0]}]}',
+            "nan": '{"frames": [{"frame": 0, "position": [0, NaN, 5], "look_at": [0, 0, 0]},'
+                   ' {"frame": 5, "position": [1, 0, 5], "look_at": [0, 0, 0]}]}',
+            "field": '{"frames": [{"frame": 0, "position": [0, 5], "look_at": [0, 0, 0]},'
+                     ' {"frame": 5, "position": [1, 0, 5], "look_at": [0, 0, 0]}]}',
+        }
+        says = {"nojson": "not valid JSON", "short": "at least 2 keys", "order": "frames must increase",
+                "nan": "not a finite number", "field": "is not [x, y, z]"}
+        for name, text in bad.items():
+            path = os.path.join(self.dir, name + ".json")
+            open(path, "w").write(text)
+            p = blender(self.anim, os.path.join(self.dir, "x.mp4"), "--resolution", "64x36", "--engine", "WORKBENCH",
+                        "--camera", "path:" + path)
+            self.assertEqual(p.returncode, 1, name + ": " + p.stdout[-1000:] + p.stderr[-1000:])
+            errors = [l for l in p.stderr.splitlines() if l.startswith("render.py: error:")]
+            self.assertEqual(len(errors), 1, p.stderr)
+            self.assertIn(path, errors[0])
+            self.assertIn(says[name], errors[0])
+            self.assertFalse(os.path.exists(os.path.join(self.dir, "x.mp4")))
+        p = blender(self.anim, os.path.join(self.dir, "x.mp4"), "--camera", "sideways")
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("render.py: error: --camera", p.stderr)
 
 
 class scene_import(unittest.TestCase):
