@@ -50,15 +50,21 @@ void build(benchmark::State& state, path_kind kind) {
   state.counters["newton_iterations"] = iterations;
 }
 
+/// 4096 random times within the keys' span.
+std::vector<double> sample_times(const keys_set& k) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(k.times.front(), k.times.back());
+  std::vector<double> ts(4096);
+  for (auto& t : ts) t = u(rng);
+  return ts;
+}
+
 void evaluate(benchmark::State& state, path_kind kind) {
   const keys_set& k = keys_of(std::size_t(state.range(0)));
   path_options<double> o;
   o.kind = kind;
   const auto p = make_path(k.keys, k.times, o);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(k.times.front(), k.times.back());
-  std::vector<double> ts(4096);
-  for (auto& t : ts) t = u(rng);
+  const std::vector<double> ts = sample_times(k);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(p.at(ts[i++ & 4095]));
@@ -70,10 +76,7 @@ void evaluate_velocity(benchmark::State& state) {
   path_options<double> o;
   o.kind = path_kind::smooth;
   const auto p = make_path(k.keys, k.times, o);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(k.times.front(), k.times.back());
-  std::vector<double> ts(4096);
-  for (auto& t : ts) t = u(rng);
+  const std::vector<double> ts = sample_times(k);
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(p.angular_velocity(ts[i++ & 4095]));
 }

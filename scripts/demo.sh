@@ -44,10 +44,10 @@ if [ "$which" = all ] || [ "$which" = sphere ]; then
   # Two eased processes (each box settles on the sphere, then at its slot),
   # parts matched by name (the names carry the shuffle).
   keys=("$s/grid.glb" "$s/sphere.glb" "$s/formation.glb")
-  "$tween" "${keys[@]}" -n 180 --key-frames 0,90,179 --ease in-out --match-parts name -o "$s/sphere.glb" --fps 30
-  render "$s/sphere.glb" "$out/sphere.mp4" --resolution 1280x720 --engine EEVEE --samples 16 --camera "path:$s/camera.json"
+  "$tween" "${keys[@]}" -n 180 --key-frames 0,90,179 --ease in-out --match-parts name -o "$s/anim.glb" --fps 30
+  render "$s/anim.glb" "$out/sphere.mp4" --resolution 1280x720 --engine EEVEE --samples 16 --camera "path:$s/camera.json"
   # The GIF at half the frame rate: every other frame, the same motion.
-  "$tween" "${keys[@]}" -n 90 --key-frames 0,45,89 --ease in-out --match-parts name -o "$s/sphere15.glb" --fps 15
+  "$tween" "${keys[@]}" -n 90 --key-frames 0,45,89 --ease in-out --match-parts name -o "$s/anim15.glb" --fps 15
   "$python" - "$s/camera.json" "$s/camera15.json" <<'PY'
 import json, sys
 doc = json.load(open(sys.argv[1]))
@@ -55,7 +55,7 @@ for k in doc["frames"]:
     k["frame"] = k["frame"] * 89 / 179
 json.dump(doc, open(sys.argv[2], "w"))
 PY
-  render "$s/sphere15.glb" "$out/sphere.gif" --resolution 480x270 --engine EEVEE --samples 16 --camera "path:$s/camera15.json"
+  render "$s/anim15.glb" "$out/sphere.gif" --resolution 480x270 --engine EEVEE --samples 16 --camera "path:$s/camera15.json"
   cp "$out/sphere.gif" docs/demo2.gif
   echo "demo.sh: wrote $out/sphere.mp4, $out/sphere.gif and docs/demo2.gif"
 fi

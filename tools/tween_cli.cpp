@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,22 +61,33 @@ struct settings {
   std::string match_parts = "auto";
 };
 
-vec3d parse_point(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream in(s);
+/// The comma-separated numbers of `text`, each read whole by `read` (as
+/// std::stod, std::stol); nothing if any item is not a number.
+template <class F> auto parse_list(const std::string& text, F&& read) -> std::optional<std::vector<decltype(read(text))>> {
+  std::vector<decltype(read(text))> v;
+  std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
     try {
       std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      v.push_back(read(item, &used));
+      if (used != item.size()) return std::nullopt;
     } catch (const std::exception&) {
-      throw usage_error("--pivot: '" + s + "' is not centroid, origin or X,Y,Z");
+      return std::nullopt;
     }
   }
-  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+  if (v.empty() || text.back() == ',') return std::nullopt;
+  return v;
+}
+
+const auto read_double = [](const std::string& s, std::size_t* used = nullptr) { return std::stod(s, used); };
+const auto read_long = [](const std::string& s, std::size_t* used = nullptr) { return std::stol(s, used); };
+
+vec3d parse_point(const std::string& s) {
+  const auto v = parse_list(s, read_double);
+  if (!v || v->size() != 3 || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
     throw usage_error("--pivot: '" + s + "' is not centroid, origin or X,Y,Z");
-  return {v[0], v[1], v[2]};
+  return {(*v)[0], (*v)[1], (*v)[2]};
 }
 
 std::pair<long, long> parse_range(const std::string& s, long frames) {
@@ -100,20 +112,9 @@ std::pair<long, long> parse_range(const std::string& s, long frames) {
 
 /// "a,b,c" as integers; throws usage_error naming `option` otherwise.
 std::vector<long> parse_integers(const std::string& text, const std::string& option) {
-  std::vector<long> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stol(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw usage_error(option + ": '" + text + "' is not a comma-separated list of integers");
-    }
-  }
-  if (v.empty() || text.back() == ',') throw usage_error(option + ": '" + text + "' is not a comma-separated list of integers");
-  return v;
+  const auto v = parse_list(text, read_long);
+  if (!v) throw usage_error(option + ": '" + text + "' is not a comma-separated list of integers");
+  return *v;
 }
 
 /// The frame of each key: --key-frames, or evenly spaced.
@@ -150,18 +151,11 @@ posetween::easingd ease_of(const std::string& e) {
   const std::string prefix = "cubic-bezier:";
   const std::string bad = "--ease: '" + e + "' is not linear, ease, in, out, in-out or cubic-bezier:X1,Y1,X2,Y2";
   if (e.compare(0, prefix.size(), prefix) != 0) throw usage_error(bad);
-  std::vector<double> v;
-  std::stringstream in(e.substr(prefix.size()));
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size() || !std::isfinite(v.back())) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw usage_error(bad);
-    }
-  }
+  const auto list = parse_list(e.substr(prefix.size()), read_double);
+  if (!list) throw usage_error(bad);
+  const std::vector<double>& v = *list;
+  for (const double x : v)
+    if (!std::isfinite(x)) throw usage_error(bad);
   if (v.size() != 4) throw usage_error(bad);
   if (!(v[0] >= 0 && v[0] <= 1 && v[2] >= 0 && v[2] <= 1))
     throw usage_error("--ease: " + e + ": X1 and X2 must lie in [0, 1] (as in CSS), or time would run backwards");
