@@ -97,21 +97,34 @@ void motion_plan::fit_parts(std::vector<std::string>& warnings) {
 
 void motion_plan::group_parts() {
   body_of_.assign(parts_.size(), 0);
-  std::vector<std::vector<vec3d>> start_of(parts_.size());
-  for (std::size_t p = 0; p < parts_.size(); ++p) start_of[p] = gather(start_.positions, parts_[p].vertices);
-  // Part p joins the body of part r when r's motion carries p through
-  // every key within the tolerance, and (unless p's own rotation is
-  // undetermined) p's motion carries r too.
-  auto agree = [&](std::size_t p, std::size_t r) {
-    for (std::size_t j = 1; j < keys_.size(); ++j) {
-      const auto& fr = part_fits_[r][j];
-      const auto& fp = part_fits_[p][j];
-      if (rms_under(fr.transform, start_of[p], gather(keys_[j].positions, parts_[p].vertices)) > tolerance_) return false;
-      if (fp.status == posetween::fit_status::ok &&
-          rms_under(fp.transform, start_of[r], gather(keys_[j].positions, parts_[r].vertices)) > tolerance_)
-        return false;
+  // Every part's vertices at every key (0: START), and their centroids.
+  std::vector<std::vector<std::vector<vec3d>>> at(keys_.size(), std::vector<std::vector<vec3d>>(parts_.size()));
+  std::vector<std::vector<vec3d>> mean(keys_.size(), std::vector<vec3d>(parts_.size()));
+  for (std::size_t j = 0; j < keys_.size(); ++j)
+    for (std::size_t p = 0; p < parts_.size(); ++p) {
+      at[j][p] = gather(keys_[j].positions, parts_[p].vertices);
+      mean[j][p] = centroid(at[j][p]);
     }
+  // Does r's motion carry p through every key within the tolerance? The
+  // centroid alone decides most pairs: the rms is at least the distance
+  // between the mean of the moved points and the mean of their targets.
+  auto carries = [&](std::size_t r, std::size_t p) {
+    for (std::size_t j = 1; j < keys_.size(); ++j) {
+      const rigidd& x = part_fits_[r][j].transform;
+      if (posetween::detail::norm(x.apply(mean[0][p]) - mean[j][p]) > tolerance_) return false;
+    }
+    for (std::size_t j = 1; j < keys_.size(); ++j)
+      if (rms_under(part_fits_[r][j].transform, at[0][p], at[j][p]) > tolerance_) return false;
     return true;
+  };
+  // Part p joins the body of part r when r's motion carries p and (unless
+  // p's own rotation is undetermined) p's motion carries r.
+  auto agree = [&](std::size_t p, std::size_t r) {
+    if (!carries(r, p)) return false;
+    bool determined = true;
+    for (std::size_t j = 1; j < keys_.size(); ++j)
+      determined = determined && part_fits_[p][j].status == posetween::fit_status::ok;
+    return !determined || carries(p, r);
   };
   std::vector<std::size_t> representative;
   for (std::size_t p = 0; p < parts_.size(); ++p) {
