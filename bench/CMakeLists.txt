@@ -17,3 +17,16 @@ target_link_libraries(accuracy_report PRIVATE posetween::posetween posetween_war
 add_executable(path_bench path_bench.cpp)
 target_link_libraries(path_bench PRIVATE posetween::posetween posetween_warnings benchmark::benchmark)
 target_compile_options(path_bench PRIVATE -O3)
+
+# slerp against glm::slerp, and fit_rigid against Eigen, at the two levels
+# users build with: CMake's RelWithDebInfo and Debian use -O2, Release -O3.
+# -DNDEBUG, no -march, whatever the build type.
+foreach(level 2 3)
+  add_executable(slerp_bench_O${level} slerp_bench.cpp)
+  target_link_libraries(slerp_bench_O${level} PRIVATE posetween::posetween posetween_warnings benchmark::benchmark)
+  target_compile_options(slerp_bench_O${level} PRIVATE -O${level} -DNDEBUG)
+  add_executable(fit_bench_O${level} fit_bench.cpp)
+  target_link_libraries(fit_bench_O${level} PRIVATE posetween::posetween posetween_warnings benchmark::benchmark
+                        Eigen3::Eigen)
+  target_compile_options(fit_bench_O${level} PRIVATE -O${level} -DNDEBUG -Wno-array-bounds)
+endforeach()

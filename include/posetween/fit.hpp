@@ -219,6 +219,99 @@ void residuals(const point_view<T>& from, const point_view<T>& to, const T* weig
   }
 }
 
+#if defined(__GNUC__)
+/// Two lanes of doubles as one SSE2 register (GCC and Clang vector
+/// extensions; any target, lowered to scalars where there is no SIMD): the
+/// passes below keep their sums in such pairs, two points at a time, so
+/// they run as SIMD at -O2 as well as at -O3 (GCC vectorises the lane
+/// arrays above only at -O3).
+#define POSETWEEN_PAIRS 1
+typedef double pair_of_doubles __attribute__((vector_size(16)));
+
+template <class T> inline pair_of_doubles pair_at(const T* p0, const T* p1, std::size_t c, double origin) {
+  return pair_of_doubles{double(p0[c]) - origin, double(p1[c]) - origin};
+}
+inline double sum_of(pair_of_doubles v) { return v[0] + v[1]; }
+
+/// Pass 1 without weights, two points at a time (see accumulate).
+template <class T>
+moments<double> accumulate_pairs(const point_view<T>& from, const point_view<T>& to, const vec3<double>& oa,
+                                 const vec3<double>& ob) {
+  using v2 = pair_of_doubles;
+  v2 sax{}, say{}, saz{}, sbx{}, sby{}, sbz{};
+  v2 xx{}, xy{}, xz{}, yy{}, yz{}, zz{};
+  v2 ab0{}, ab1{}, ab2{}, ab3{}, ab4{}, ab5{}, ab6{}, ab7{}, ab8{}, bb{};
+  const std::size_t n = from.count;
+  std::size_t i = 0;
+  for (; i + 2 <= n; i += 2) {
+    const T* a0 = from.data + i * from.stride;
+    const T* a1 = a0 + from.stride;
+    const T* b0 = to.data + i * to.stride;
+    const T* b1 = b0 + to.stride;
+    const v2 ax = pair_at(a0, a1, 0, oa.x), ay = pair_at(a0, a1, 1, oa.y), az = pair_at(a0, a1, 2, oa.z);
+    const v2 bx = pair_at(b0, b1, 0, ob.x), by = pair_at(b0, b1, 1, ob.y), bz = pair_at(b0, b1, 2, ob.z);
+    sax += ax; say += ay; saz += az;
+    sbx += bx; sby += by; sbz += bz;
+    xx += ax * ax; xy += ax * ay; xz += ax * az; yy += ay * ay; yz += ay * az; zz += az * az;
+    ab0 += ax * bx; ab1 += ax * by; ab2 += ax * bz;
+    ab3 += ay * bx; ab4 += ay * by; ab5 += ay * bz;
+    ab6 += az * bx; ab7 += az * by; ab8 += az * bz;
+    bb += bx * bx + by * by + bz * bz;
+  }
+  moments<double> m;
+  const v2 sums[22] = {sax, say, saz, sbx, sby, sbz, xx, xy, xz, yy, yz, zz, ab0, ab1, ab2, ab3, ab4, ab5, ab6, ab7, ab8, bb};
+  double* out[22] = {&m.sa[0], &m.sa[1], &m.sa[2], &m.sb[0], &m.sb[1], &m.sb[2], &m.aa[0], &m.aa[1], &m.aa[2],
+                     &m.aa[3], &m.aa[4], &m.aa[5], &m.ab[0], &m.ab[1], &m.ab[2], &m.ab[3], &m.ab[4], &m.ab[5],
+                     &m.ab[6], &m.ab[7], &m.ab[8], &m.bb};
+  for (int k = 0; k < 22; ++k) *out[k] = sum_of(sums[k]);
+  if (i < n) {  // the odd point out
+    const point_view<T> fa{from.data + i * from.stride, 1, from.stride}, fb{to.data + i * to.stride, 1, to.stride};
+    const moments<double> last = accumulate<double, false, 1>(fa, fb, static_cast<const T*>(nullptr), oa, ob);
+    for (int k = 0; k < 3; ++k) m.sa[k] += last.sa[k], m.sb[k] += last.sb[k];
+    for (int k = 0; k < 6; ++k) m.aa[k] += last.aa[k];
+    for (int k = 0; k < 9; ++k) m.ab[k] += last.ab[k];
+    m.bb += last.bb;
+  }
+  m.sw = double(n);
+  return m;
+}
+
+/// Pass 2 without weights, two points at a time (see residuals).
+template <class T>
+void residuals_pairs(const point_view<T>& from, const point_view<T>& to, const mat3<double>& sr, const vec3<double>& ca,
+                     const vec3<double>& cb, double& sum, double& max2) {
+  using v2 = pair_of_doubles;
+  const double r00 = sr[0][0], r01 = sr[1][0], r02 = sr[2][0];  // r_ij: row i, column j
+  const double r10 = sr[0][1], r11 = sr[1][1], r12 = sr[2][1];
+  const double r20 = sr[0][2], r21 = sr[1][2], r22 = sr[2][2];
+  v2 se{}, mx{};
+  const std::size_t n = from.count;
+  std::size_t i = 0;
+  for (; i + 2 <= n; i += 2) {
+    const T* a0 = from.data + i * from.stride;
+    const T* a1 = a0 + from.stride;
+    const T* b0 = to.data + i * to.stride;
+    const T* b1 = b0 + to.stride;
+    const v2 ax = pair_at(a0, a1, 0, ca.x), ay = pair_at(a0, a1, 1, ca.y), az = pair_at(a0, a1, 2, ca.z);
+    const v2 ex = r00 * ax + r01 * ay + r02 * az - pair_at(b0, b1, 0, cb.x);
+    const v2 ey = r10 * ax + r11 * ay + r12 * az - pair_at(b0, b1, 1, cb.y);
+    const v2 ez = r20 * ax + r21 * ay + r22 * az - pair_at(b0, b1, 2, cb.z);
+    const v2 e2 = ex * ex + ey * ey + ez * ez;
+    se += e2;
+    mx = mx < e2 ? e2 : mx;
+  }
+  sum = sum_of(se);
+  max2 = std::max(mx[0], mx[1]);
+  if (i < n) {
+    const point_view<T> fa{from.data + i * from.stride, 1, from.stride}, fb{to.data + i * to.stride, 1, to.stride};
+    double s1 = 0, m1 = 0;
+    residuals<double, false, 1>(fa, fb, static_cast<const T*>(nullptr), sr, ca, cb, s1, m1);
+    sum += s1;
+    max2 = std::max(max2, m1);
+  }
+}
+#endif
+
 }  // namespace detail
 
 /// The transform X (rigid, or similarity with fit_options::with_scale) that
@@ -263,11 +356,16 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   const vec3<W> oa = detail::cast<W>(from[0]), ob = detail::cast<W>(to[0]);
   const bool many = n >= detail::lanes_from;
   const T* w = options.weights;
-  const detail::moments<W> mo =
-      w ? (many ? detail::accumulate<W, true, detail::lanes>(from, to, w, oa, ob)
-                : detail::accumulate<W, true, 1>(from, to, w, oa, ob))
-        : (many ? detail::accumulate<W, false, detail::lanes>(from, to, w, oa, ob)
-                : detail::accumulate<W, false, 1>(from, to, w, oa, ob));
+  const detail::moments<W> mo = [&] {
+#ifdef POSETWEEN_PAIRS
+    if constexpr (std::is_same<W, double>::value)
+      if (!w && many) return detail::accumulate_pairs(from, to, oa, ob);
+#endif
+    return w ? (many ? detail::accumulate<W, true, detail::lanes>(from, to, w, oa, ob)
+                     : detail::accumulate<W, true, 1>(from, to, w, oa, ob))
+             : (many ? detail::accumulate<W, false, detail::lanes>(from, to, w, oa, ob)
+                     : detail::accumulate<W, false, 1>(from, to, w, oa, ob));
+  }();
   W check = mo.sw + mo.bb;
   for (int k = 0; k < 3; ++k) check += mo.sa[k] + mo.sb[k];
   for (int k = 0; k < 6; ++k) check += mo.aa[k];
@@ -375,9 +473,17 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
     // Pass 2: residuals about the centroids, s R (a - ca) - (b - cb).
     const mat3<W> sr = r * s;
     W se = 0, emax = 0;
-    if (w)
+    bool done = false;
+#ifdef POSETWEEN_PAIRS
+    if constexpr (std::is_same<W, double>::value)
+      if (!w) {
+        detail::residuals_pairs(from, to, sr, ca, cb, se, emax);
+        done = true;
+      }
+#endif
+    if (!done && w)
       detail::residuals<W, true, detail::lanes>(from, to, w, sr, ca, cb, se, emax);
-    else
+    else if (!done)
       detail::residuals<W, false, detail::lanes>(from, to, w, sr, ca, cb, se, emax);
     out.rms = T(std::sqrt(se / sw));
     out.max_error = T(std::sqrt(emax));

@@ -52,25 +52,39 @@ template <class T> T angle_between(const quat<T>& a, const quat<T>& b) {
 /// apart (dot(a, b) == 0) both ways are equally short: slerp then heads for
 /// b as given, so slerp(a, b, t) and slerp(a, -b, t) turn opposite ways.
 /// Precondition: a and b unit.
-/// Numerics: the arc from atan2 (not acos); weights sin(k theta)/sin(theta)
-/// written with sinc so that no threshold switches to lerp and nothing
-/// divides by zero for equal or nearly equal inputs; computed in double for
-/// float input; result renormalised (|q| - 1 within an ulp or two).
+/// Numerics: with d = |a - b| and s = |a + b| (b on a's side), r = d / s is
+/// tan(phi / 2) of the arc phi between them: phi = 2 atan(r) is exact to
+/// rounding at every angle (acos of the dot loses half the digits near 0),
+/// sin(phi) = 2r / (1 + r^2) and cos(phi) = (1 - r^2) / (1 + r^2) come
+/// free, and one sincos of t phi gives both weights: w_b = sin(t phi) /
+/// sin(phi), w_a = cos(t phi) - cos(phi) w_b (= sin((1 - t) phi) /
+/// sin(phi)). Both sines are accurate to rounding however small phi is, so
+/// their ratio is too; no threshold switches to lerp. One square root, one
+/// atan, one sincos (glm::slerp: an acos and three sines). Computed in
+/// double for float input; a final Newton step keeps |q| - 1 within an ulp
+/// or two.
 template <class T> quat<T> slerp(const quat<T>& a, const quat<T>& b, detail::scalar_of<T> t) {
   POSETWEEN_ASSERT(detail::is_unit(a) && detail::is_unit(b), "slerp: non-unit quaternion");
   using W = detail::wide<T>;
   if (t == T(0)) return a;
   const quat<T> bb = dot(a, b) < T(0) ? -b : b;
   if (t == T(1)) return bb;
-  const W theta = W(2) * detail::half_arc<W>(a, bb);
-  const W tw = W(t);
-  const W inv_sinc = W(1) / detail::sinc(theta);
-  const W wa = (W(1) - tw) * detail::sinc((W(1) - tw) * theta) * inv_sinc;
-  const W wb = tw * detail::sinc(tw * theta) * inv_sinc;
-  const W x = wa * W(a.x) + wb * W(bb.x), y = wa * W(a.y) + wb * W(bb.y);
-  const W z = wa * W(a.z) + wb * W(bb.z), w = wa * W(a.w) + wb * W(bb.w);
-  const W n = std::sqrt(x * x + y * y + z * z + w * w);
-  return {T(x / n), T(y / n), T(z / n), T(w / n)};
+  const W ax = W(a.x), ay = W(a.y), az = W(a.z), aw = W(a.w);
+  const W bx = W(bb.x), by = W(bb.y), bz = W(bb.z), bw = W(bb.w);
+  const W dx = ax - bx, dy = ay - by, dz = az - bz, dw = aw - bw;
+  const W sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
+  const W d2 = dx * dx + dy * dy + dz * dz + dw * dw, s2 = sx * sx + sy * sy + sz * sz + sw * sw;
+  if (!(d2 > W(0))) return a;  // the same quaternion: every t gives it
+  // r = tan(phi / 2) = d / s <= 1 (b is on a's side), so phi = 2 atan(r),
+  // sin(phi) = 2 r / (1 + r^2) and cos(phi) = (1 - r^2) / (1 + r^2).
+  const W r2 = d2 / s2, r = std::sqrt(r2);
+  const W tp = W(2) * W(t) * std::atan(r);
+  const W wb = std::sin(tp) * (W(1) + r2) / (W(2) * r);
+  const W wa = std::cos(tp) - (W(1) - r2) / (W(1) + r2) * wb;
+  W x = wa * ax + wb * bx, y = wa * ay + wb * by, z = wa * az + wb * bz, w = wa * aw + wb * bw;
+  const W k = (W(3) - (x * x + y * y + z * z + w * w)) / W(2);  // 1 / |q| to second order
+  x *= k, y *= k, z *= k, w *= k;
+  return {T(x), T(y), T(z), T(w)};
 }
 
 /// Normalised linear interpolation along the shorter way: the same path as
