@@ -66,7 +66,9 @@ void validate(const std::string& path, mesh_format format, scene& s) {
 
 scene read_scene(const std::string& path) {
   const auto [format, size] = check_file(path);
-  scene s = is_gltf(format) ? readers::read_gltf(path) : readers::read_openmesh(path, format, size);
+  scene s = is_gltf(format)               ? readers::read_gltf(path)
+            : format == mesh_format::ply ? readers::read_ply(path, size)
+                                         : readers::read_openmesh(path, format, size);
   validate(path, format, s);
   return s;
 }

@@ -15,6 +15,9 @@ namespace tween::readers {
 
 /// OBJ, OFF, PLY, STL through OpenMesh; `size` is the file's size in bytes.
 scene read_openmesh(const std::string& path, mesh_format format, std::uint64_t size);
+/// PLY, ASCII or binary, by the project's own reader (read_ply.cpp); safe
+/// to call for several files at once.
+scene read_ply(const std::string& path, std::uint64_t size);
 /// glTF and GLB through tinygltf: every triangle primitive of the default
 /// scene, node world transforms applied, nodes depth first.
 scene read_gltf(const std::string& path);

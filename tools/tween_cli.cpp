@@ -11,6 +11,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -221,6 +222,21 @@ struct poses {
   std::vector<std::vector<scene_node>> nodes;  // of every pose after START (glTF)
 };
 
+/// Every input's scene, read at the same time when their readers allow it
+/// (PLY and glTF; OpenMesh's readers share state, so OBJ, OFF and STL are
+/// read one after the other). Errors come out in input order.
+std::vector<std::future<scene>> read_all(const std::vector<std::string>& paths) {
+  bool together = paths.size() > 1;
+  for (const auto& p : paths) {
+    const auto f = format_of(p);
+    together = together && f && (*f == mesh_format::ply || is_gltf(*f));
+  }
+  std::vector<std::future<scene>> out;
+  for (const auto& p : paths)
+    out.push_back(std::async(together ? std::launch::async : std::launch::deferred, [p] { return read_scene(p); }));
+  return out;
+}
+
 poses read_poses(const settings& s, messages& say) {
   const parts_mode mode = s.parts == "whole" ? parts_mode::whole
                           : s.parts == "components" ? parts_mode::components : parts_mode::automatic;
@@ -229,8 +245,9 @@ poses read_poses(const settings& s, messages& say) {
                             : s.match_parts == "nearest" ? part_matching::nearest : part_matching::automatic;
   poses out;
   std::string used;
+  std::vector<std::future<scene>> reading = read_all(s.inputs);
   for (std::size_t i = 0; i < s.inputs.size(); ++i) {
-    scene pose = read_scene(s.inputs[i]);
+    scene pose = reading[i].get();
     for (const auto& w : pose.warnings) say.warn(s.inputs[i] + ": " + w);
     if (i > 0) out.nodes.push_back(pose.nodes);
     const std::string stem = std::filesystem::path(s.inputs[i]).stem().string();

@@ -1,6 +1,9 @@
 // The reading stage on its own: files in, scenes or refusals out.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstring>
+
 #include "read_scene.hpp"
 #include "stage_util.hpp"
 
@@ -121,4 +124,77 @@ TEST_CASE("read_scene: OBJ 'o' blocks (else 'g' groups) are parts", "[stages][re
   const scene x = read_scene(d.file("x.obj", "o a\nv 0 0 0\nv 1 0 0\no b\nv 0 1 0\nf 1 2 3\n"));
   CHECK(x.parts.size() == 1);
   CHECK(x.warnings.size() == 1);
+}
+
+namespace {
+template <class V> void put(std::string& s, V v, bool big) {
+  char b[sizeof(V)];
+  std::memcpy(b, &v, sizeof(V));
+  if (big) std::reverse(b, b + sizeof(V));
+  s.append(b, sizeof(V));
+}
+
+/// A triangle and a quad as binary PLY, with an extra vertex property, a
+/// 'uint' list count, and an element the reader must skip.
+std::string binary_ply(bool big) {
+  std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\ncomment test\nelement vertex 5\nproperty double x\nproperty float y\nproperty float z\n"
+                  "property uchar red\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                  "element face 2\nproperty list uint int vertex_indices\nproperty uchar flags\n"
+                  "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for (int i = 0; i < 5; ++i) {
+    put(s, 0.1 * i, big);
+    put(s, float(i * i), big);
+    put(s, float(-i), big);
+    put(s, std::uint8_t(200), big);
+    put(s, 0.0f, big);
+    put(s, 0.0f, big);
+    put(s, 1.0f, big);
+  }
+  put(s, std::uint32_t(3), big);
+  for (int v : {0, 1, 2}) put(s, std::int32_t(v), big);
+  put(s, std::uint8_t(7), big);
+  put(s, std::uint32_t(4), big);
+  for (int v : {1, 2, 3, 4}) put(s, std::int32_t(v), big);
+  put(s, std::uint8_t(7), big);
+  put(s, std::int32_t(0), big);
+  put(s, std::int32_t(1), big);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("read_scene: PLY read by the project's own reader, ASCII and binary", "[stages][read]") {
+  temp_dir d;
+  for (bool big : {false, true}) {
+    const scene s = read_scene(d.file(big ? "be.ply" : "le.ply", binary_ply(big)));
+    REQUIRE(s.geometry.positions.size() == 5);
+    CHECK(s.geometry.positions[3] == vec3d(0.1 * 3, 9, -3));  // the double x kept whole
+    CHECK(s.geometry.normals.size() == 5);
+    CHECK(s.geometry.face_sizes == std::vector<std::uint32_t>{3, 4});
+    CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 1, 2, 3, 4});
+  }
+  // ASCII: a float property reads as the float it names.
+  const scene a = read_scene(d.file("a.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                             "property float z\nproperty float u\nproperty float v\nelement face 1\n"
+                                             "property list uchar int vertex_indices\nend_header\n"
+                                             "0.1 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"));
+  CHECK(a.geometry.positions[0].x == double(0.1f));
+  CHECK(a.geometry.texcoords[2] == glm::dvec2(0, 1));
+}
+
+TEST_CASE("read_scene: malformed PLY bodies are refused with the reason", "[stages][read]") {
+  temp_dir d;
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  CHECK_THAT(error_of(d.file("short.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n" + std::string(20, ' '))),
+             Catch::Contains("short.ply: truncated or corrupt"));
+  CHECK_THAT(error_of(d.file("word.ply", head + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")), Catch::Contains("'x' is not a number"));
+  CHECK_THAT(error_of(d.file("past.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n")), Catch::Contains("past the last vertex"));
+  CHECK_THAT(error_of(d.file("nan.ply", head + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n")), Catch::Contains("non-finite"));
+  CHECK_THAT(error_of(d.file("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n0\n")),
+             Catch::Contains("unknown PLY property type 'quaternion'"));
+  CHECK_THAT(error_of(d.file("order.ply", "ply\nproperty float x\nformat ascii 1.0\nelement vertex 1\nend_header\n0\n")),
+             Catch::Contains("a PLY property before any element"));
+  CHECK_THAT(error_of(d.file("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float q\nend_header\n0\n")),
+             Catch::Contains("no x, y and z"));
 }
