@@ -30,3 +30,6 @@ foreach(level 2 3)
                         Eigen3::Eigen)
   target_compile_options(fit_bench_O${level} PRIVATE -O${level} -DNDEBUG -Wno-array-bounds)
 endforeach()
+
+add_executable(read_floor read_floor.cpp)
+target_link_libraries(read_floor PRIVATE posetween_warnings)

@@ -8,6 +8,7 @@
 // Exit status: 0 success, 1 failure (input, rigidity, writing), 2 usage.
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -386,8 +387,12 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
   const plan_settings motion = plan_settings_of(s);
   const output_spec spec = output_spec_of(s);
 
+  using clock = std::chrono::steady_clock;
+  const auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto t0 = clock::now();
   poses in = read_poses(s, say);
   const scene& start = in.start;
+  const auto t1 = clock::now();
 
   plan_settings how = motion;
   if (s.parts == "auto") how.hierarchy = shared_hierarchy(start.nodes, in.nodes);
@@ -397,6 +402,7 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
   plan.check_rigidity();
   for (const auto& w : warnings) say.warn(w);
   describe_fits(plan, start.geometry.positions.size(), say);
+  const auto t2 = clock::now();
 
   const std::vector<std::string> finals = output_paths(spec);
   output_set outputs(s.inputs);
@@ -407,8 +413,10 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
   }
   write_frames(plan, start, s.inputs[0], spec, outputs, interrupted);
   outputs.commit();
+  const auto t3 = clock::now();
 
   report_run(s, plan, spec, finals, report);
+  report["seconds"] = {{"read", seconds(t0, t1)}, {"plan", seconds(t1, t2)}, {"write", seconds(t2, t3)}};
   const long count = spec.last - spec.first + 1;
   if (!spec.pattern)
     say.info("wrote " + s.output + ": " + std::to_string(count) + " keys at " + fmt(s.fps) + " fps");
