@@ -221,7 +221,9 @@ def box(size=(1.0, 1.0, 1.0)):
                 p[u], p[w] = a, b
                 v.append([p[0] * sx, p[1] * sy, p[2] * sz])
             quad = [base, base + 1, base + 2, base + 3]
-            if sign < 0:
+            # Counter-clockwise seen from outside: (u, w) turns about u x w,
+            # which is +axis except for y (z x x = y, but here u, w = x, z).
+            if (sign < 0) != (axis == 1):
                 quad = quad[::-1]
             f += [[quad[0], quad[1], quad[2]], [quad[0], quad[2], quad[3]]]
     return np.array(v), f
