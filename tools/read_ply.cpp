@@ -64,6 +64,23 @@ struct header {
   std::size_t body = 0;  // offset of the first byte after end_header's line
 };
 
+/// The rest of a 'property' line: TYPE NAME or list COUNT_TYPE TYPE NAME.
+property parse_property(const std::string& path, std::istringstream& w) {
+  property p;
+  std::string type;
+  w >> type;
+  if (type == "list") {
+    std::string ct, it;
+    w >> ct >> it;
+    p.list = true;
+    if (!type_of(ct, p.count_type) || !type_of(it, p.type)) fail(path, "unknown PLY list type '" + ct + " " + it + "'");
+  } else if (!type_of(type, p.type)) {
+    fail(path, "unknown PLY property type '" + type + "'");
+  }
+  w >> p.name;
+  return p;
+}
+
 header parse_header(const std::string& path, const std::string& bytes) {
   header h;
   const std::size_t end = bytes.find("end_header");
@@ -97,19 +114,7 @@ header parse_header(const std::string& path, const std::string& bytes) {
       h.elements.push_back(e);
     } else if (key == "property") {
       if (h.elements.empty()) fail(path, "a PLY property before any element");
-      property p;
-      std::string type;
-      w >> type;
-      if (type == "list") {
-        std::string ct, it;
-        w >> ct >> it;
-        p.list = true;
-        if (!type_of(ct, p.count_type) || !type_of(it, p.type)) fail(path, "unknown PLY list type '" + ct + " " + it + "'");
-      } else if (!type_of(type, p.type)) {
-        fail(path, "unknown PLY property type '" + type + "'");
-      }
-      w >> p.name;
-      h.elements.back().properties.push_back(p);
+      h.elements.back().properties.push_back(parse_property(path, w));
     } else {
       fail(path, "unexpected PLY header line '" + line.substr(0, 60) + "'");
     }
