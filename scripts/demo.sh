@@ -6,7 +6,7 @@
 #                            out/demo/cube.gif (480x270, also docs/demo.gif) and out/demo/cube.mp4 (1280x720)
 #   scripts/demo.sh sphere   demo 2: 64 boxes onto a sphere, then to a shuffled formation at x + 300,
 #                            the camera on a path: out/demo/sphere.mp4 (1280x720, 30 fps, H.264) and
-#                            out/demo/sphere.gif (480x270, 15 fps, also docs/demo2.gif)
+#                            out/demo/sphere.gif (400x224, 15 fps, also docs/demo2.gif)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which="${1:-all}"
@@ -55,7 +55,7 @@ for k in doc["frames"]:
     k["frame"] = k["frame"] * 89 / 179
 json.dump(doc, open(sys.argv[2], "w"))
 PY
-  render "$s/anim15.glb" "$out/sphere.gif" --resolution 480x270 --engine EEVEE --samples 16 --camera "path:$s/camera15.json"
+  render "$s/anim15.glb" "$out/sphere.gif" --resolution 400x224 --engine EEVEE --samples 16 --camera "path:$s/camera15.json"
   cp "$out/sphere.gif" docs/demo2.gif
   echo "demo.sh: wrote $out/sphere.mp4, $out/sphere.gif and docs/demo2.gif"
 fi
