@@ -10,7 +10,7 @@ find_package(Threads REQUIRED)
 # A library, so that each stage has its own tests.
 add_library(tween_stages STATIC
   formats.cpp
-  read_scene.cpp header_checks.cpp double_coordinates.cpp read_openmesh.cpp read_ply.cpp read_gltf.cpp
+  read_scene.cpp header_checks.cpp double_coordinates.cpp read_openmesh.cpp read_obj.cpp read_ply.cpp read_gltf.cpp
   parts.cpp match.cpp assignment.cpp
   motion_plan.cpp node_motion.cpp
   encode_mesh.cpp encode_gltf.cpp encode_gltf_scene.cpp obj_template.cpp output_files.cpp write_frames.cpp console.cpp)

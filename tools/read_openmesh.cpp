@@ -1,8 +1,7 @@
-// OBJ, OFF, PLY and STL through OpenMesh, with the checks OpenMesh does not
-// make: it reads garbage as an empty mesh, a truncated PLY as a half-filled
-// one, trusts header counts, rounds OBJ and OFF coordinates to float, and
-// duplicates the vertices of faces it cannot add to its halfedge structure
-// (non-manifold or inconsistently oriented).
+// OFF and STL through OpenMesh, with the checks OpenMesh does not make: it
+// reads garbage as an empty mesh, trusts header counts, rounds OFF
+// coordinates to float, and duplicates the vertices of faces it cannot add
+// to its halfedge structure (non-manifold or inconsistently oriented).
 
 #include <algorithm>
 #include <array>
@@ -30,7 +29,6 @@ using om_mesh = OpenMesh::PolyMesh_ArrayKernelT<om_traits>;
 /// What the file promises before OpenMesh reads it.
 struct promises {
   declared_counts counts;  // PLY, OFF headers
-  obj_scan obj;            // OBJ: its 'v' lines in double, its 'f' count
 };
 
 promises check_before_reading(const std::string& path, mesh_format format, std::uint64_t size) {
@@ -38,12 +36,6 @@ promises check_before_reading(const std::string& path, mesh_format format, std::
   if (format == mesh_format::ply) p.counts = check_ply_header(path, size);
   if (format == mesh_format::off) p.counts = check_off_header(path, size);
   if (format == mesh_format::stl) check_stl(path, size);
-  if (format == mesh_format::obj) {
-    p.obj = scan_obj(path);
-    for (std::size_t i = 0; i < p.obj.vertices.size(); ++i)
-      if (!posetween::detail::finite(p.obj.vertices[i]))
-        fail(path, "vertex " + std::to_string(i) + " has a non-finite or unreadable coordinate");
-  }
   return p;
 }
 
@@ -147,8 +139,7 @@ void copy_faces(om_mesh& m, const vertex_map& vm, const OpenMesh::IO::Options& o
 }
 
 /// What OpenMesh read against what the file promised.
-void check_counts(const std::string& path, mesh_format format, const promises& p, const mesh& m,
-                  std::vector<std::string>& warnings) {
+void check_counts(const std::string& path, const promises& p, const mesh& m) {
   const std::uint64_t nv = m.positions.size(), nf = m.face_sizes.size();
   const auto& c = p.counts;
   if (c.vertices && (nv != *c.vertices || (c.faces && nf != *c.faces))) {
@@ -158,21 +149,13 @@ void check_counts(const std::string& path, mesh_format format, const promises& p
                    std::to_string(c.faces.value_or(0)) + " faces, but " + std::to_string(nv) + " vertices and " +
                    std::to_string(nf) + " faces could be read");
   }
-  if (format == mesh_format::obj) {
-    if (nv != p.obj.vertices.size())
-      fail(path, "only " + std::to_string(nv) + " of its " + std::to_string(p.obj.vertices.size()) +
-                     " vertices could be read");
-    if (nf < p.obj.faces)
-      warnings.push_back(std::to_string(p.obj.faces - nf) + " degenerate faces were dropped by the reader");
-  }
 }
 
-/// Full double precision where the format's text has it; the float values
+/// Full double precision where OFF's text has it; the float values
 /// OpenMesh read confirm that the scan found the same vertices in order.
-void restore_double_precision(const std::string& path, mesh_format format, promises& p, mesh& m) {
+void restore_double_precision(const std::string& path, mesh_format format, mesh& m) {
   const std::size_t nv = m.positions.size();
   std::vector<vec3d> exact;
-  if (format == mesh_format::obj) exact = std::move(p.obj.vertices);
   if (format == mesh_format::off) exact = scan_off(path, nv);
   if (exact.size() != nv) return;
   for (std::size_t i = 0; i < nv; ++i) {
@@ -181,46 +164,6 @@ void restore_double_precision(const std::string& path, mesh_format format, promi
     if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1e-6 * scale) return;
   }
   m.positions = std::move(exact);
-}
-
-/// The parts of an OBJ file: its 'o' blocks, else its 'g' groups, each the
-/// vertices listed after its line (vertices before the first block form a
-/// part named after the file), each face in the part of its vertices. A
-/// file whose faces join vertices of different blocks is one part.
-std::vector<part> obj_parts(const std::string& path, const obj_scan& scan, const mesh& m,
-                            std::vector<std::string>& warnings) {
-  const std::string stem = std::filesystem::path(path).stem().string();
-  const bool objects = std::any_of(scan.blocks.begin(), scan.blocks.end(), [](const obj_block& b) { return b.kind == 'o'; });
-  std::vector<obj_block> blocks;
-  for (const auto& b : scan.blocks)
-    if (b.kind == (objects ? 'o' : 'g')) blocks.push_back(b);
-  if (blocks.empty() || m.positions.size() != scan.vertices.size()) return {whole_part(m, stem)};
-  std::vector<part> parts;
-  std::vector<std::uint32_t> owner(m.positions.size());
-  if (blocks.front().first_vertex > 0) blocks.insert(blocks.begin(), obj_block{'o', stem, 0});
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const std::uint64_t end = b + 1 < blocks.size() ? blocks[b + 1].first_vertex : m.positions.size();
-    if (end <= blocks[b].first_vertex) continue;  // an empty block (a group that only switches material)
-    part p;
-    p.name = blocks[b].name.empty() ? stem + " " + std::to_string(parts.size()) : blocks[b].name;
-    for (std::uint64_t v = blocks[b].first_vertex; v < end; ++v) {
-      p.vertices.push_back(std::uint32_t(v));
-      owner[v] = std::uint32_t(parts.size());
-    }
-    parts.push_back(std::move(p));
-  }
-  const auto offsets = face_offsets(m);
-  for (std::size_t f = 0; f < m.face_sizes.size(); ++f) {
-    const std::uint32_t o = owner[m.face_indices[offsets[f]]];
-    for (std::size_t k = offsets[f]; k < offsets[f + 1]; ++k)
-      if (owner[m.face_indices[k]] != o) {
-        warnings.push_back("a face joins vertices of different " + std::string(objects ? "'o' objects" : "'g' groups") +
-                           ": read as one part");
-        return {whole_part(m, stem)};
-      }
-    parts[o].faces.push_back(std::uint32_t(f));
-  }
-  return parts;
 }
 
 }  // namespace
@@ -237,12 +180,9 @@ scene read_openmesh(const std::string& path, mesh_format format, std::uint64_t s
   if (vm.duplicates)
     out.warnings.push_back(std::to_string(vm.duplicates) +
                            " vertices of non-manifold or inconsistently oriented faces were merged back");
-  check_counts(path, format, promised, out.geometry, out.warnings);
-  if (format == mesh_format::obj)
-    out.parts = obj_parts(path, promised.obj, out.geometry, out.warnings);
-  else
-    out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
-  restore_double_precision(path, format, promised, out.geometry);
+  check_counts(path, promised, out.geometry);
+  out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
+  restore_double_precision(path, format, out.geometry);
   return out;
 }
 

@@ -68,6 +68,7 @@ scene read_scene(const std::string& path) {
   const auto [format, size] = check_file(path);
   scene s = is_gltf(format)               ? readers::read_gltf(path)
             : format == mesh_format::ply ? readers::read_ply(path, size)
+            : format == mesh_format::obj ? readers::read_obj(path, size)
                                          : readers::read_openmesh(path, format, size);
   validate(path, format, s);
   return s;

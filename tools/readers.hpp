@@ -13,8 +13,11 @@ namespace tween::readers {
 /// Throws io_error("PATH: WHY").
 [[noreturn]] void fail(const std::string& path, const std::string& why);
 
-/// OBJ, OFF, PLY, STL through OpenMesh; `size` is the file's size in bytes.
+/// OFF and STL through OpenMesh; `size` is the file's size in bytes.
 scene read_openmesh(const std::string& path, mesh_format format, std::uint64_t size);
+/// OBJ by the project's own reader (read_obj.cpp); safe to call for several
+/// files at once.
+scene read_obj(const std::string& path, std::uint64_t size);
 /// PLY, ASCII or binary, by the project's own reader (read_ply.cpp); safe
 /// to call for several files at once.
 scene read_ply(const std::string& path, std::uint64_t size);

@@ -224,13 +224,13 @@ struct poses {
 };
 
 /// Every input's scene, read at the same time when their readers allow it
-/// (PLY and glTF; OpenMesh's readers share state, so OBJ, OFF and STL are
+/// (OBJ, PLY and glTF; OpenMesh's readers share state, so OFF and STL are
 /// read one after the other). Errors come out in input order.
 std::vector<std::future<scene>> read_all(const std::vector<std::string>& paths) {
   bool together = paths.size() > 1;
   for (const auto& p : paths) {
     const auto f = format_of(p);
-    together = together && f && (*f == mesh_format::ply || is_gltf(*f));
+    together = together && f && (*f == mesh_format::ply || *f == mesh_format::obj || is_gltf(*f));
   }
   std::vector<std::future<scene>> out;
   for (const auto& p : paths)

@@ -99,6 +99,16 @@ class cli_case(unittest.TestCase):
             if not line.startswith(" "):
                 self.assertIn(": 0 errors, 0 warnings", line)
 
+    def fails_on(self, name, content, *says, code=1):
+        p = self.path(name)
+        with open(p, "wb") as f:
+            f.write(content if isinstance(content, bytes) else content.encode())
+        err = self.assert_fails(code, p, self.end, "-n", 3, "-o", self.path("out", "f%d.obj"), says=says)
+        self.assertIn(name, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, "one clear line: " + err)
+        return err
+
+
     def assert_ok(self, *args):
         rc, out, err = run(*args)
         self.assertEqual(rc, 0, "tween_cli failed: " + err)
@@ -153,8 +163,8 @@ class frames(cli_case):
 
     def test_non_manifold_interleaved_obj_keeps_its_vertices(self):
         # Four triangles on one edge (non-manifold), vertices and faces
-        # interleaved as multi-object exports write them: OpenMesh duplicates
-        # vertices mid-file; the frames must still list the file's own.
+        # interleaved as multi-object exports write them: the frames list
+        # the file's own vertices and faces, in order.
         text = ("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nf 1 2 3\nf 1 2 4\n"
                 "v 0 0 1\nv 0 0 -1\nv 5 5 5\nf 1 2 5\nf 1 2 6\nf 7 1 2\n")
         with open(self.start, "w") as f:
@@ -162,13 +172,43 @@ class frames(cli_case):
         v = mf.read_obj(self.start)[0]
         faces = [[0, 1, 2], [0, 1, 3], [0, 1, 4], [0, 1, 5], [6, 0, 1]]
         mf.write_obj(self.end, ROT.apply(v) + TRANS, faces)
-        _, err = self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("nm", "f%d.obj"))
-        self.assertIn("merged back", err)
+        self.assert_ok(self.start, self.end, "-n", 3, "-o", self.path("nm", "f%d.obj"))
         for k in range(3):
             got, _, _, got_faces = mf.read_obj(self.path("nm", "f%d.obj" % k))
             self.assertEqual(got_faces, faces)
             self.assertEqual(len(got), 7)
         close(mf.read_obj(self.path("nm", "f0.obj"))[0], v, 1e-7)
+        # The same mesh as OFF goes through OpenMesh, which duplicates the
+        # vertices of the faces it cannot add; they are merged back.
+        def off(path, pts):
+            with open(path, "w") as f:
+                f.write("OFF\n%d %d 0\n" % (len(pts), len(faces)))
+                for p in pts:
+                    f.write("%.17g %.17g %.17g\n" % tuple(p))
+                for face in faces:
+                    f.write("3 %s\n" % " ".join(map(str, face)))
+        off(self.path("s.off"), v)
+        off(self.path("e.off"), ROT.apply(v) + TRANS)
+        _, err = self.assert_ok(self.path("s.off"), self.path("e.off"), "-n", 3, "-o", self.path("no", "f%d.obj"))
+        self.assertIn("merged back", err)
+        for k in range(3):
+            got, _, _, got_faces = mf.read_obj(self.path("no", "f%d.obj" % k))
+            self.assertEqual(got_faces, faces)
+            self.assertEqual(len(got), 7)
+
+    def test_malformed_obj_faces_are_errors_not_crashes(self):
+        # OpenMesh 9's OBJ reader asserted (abort, exit 134) on tokens like these.
+        for name, face, said in (("bad1.obj", "f 1 2 x", "is not a face corner"),
+                                 ("bad2.obj", "f 1/2/3/4 2 3", "is not a face corner"),
+                                 ("bad3.obj", "f 1 2 9", "refers to vertex 9"),
+                                 ("bad4.obj", "f 1 -7 2", "refers to vertex -7"),
+                                 ("bad5.obj", "f 1/5 2/1 3/1", "refers to texture coordinate 5")):
+            self.fails_on(name, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n" + face + "\n", said)
+        # Negative (relative) indices are fine.
+        open(self.path("rel.obj"), "w").write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n")
+        open(self.path("rel2.obj"), "w").write("v 1 0 0\nv 2 0 0\nv 1 1 0\nf -3 -2 -1\n")
+        self.assert_ok(self.path("rel.obj"), self.path("rel2.obj"), "-n", 2, "-o", self.path("r", "f%d.obj"))
+        self.assertEqual(mf.read_obj(self.path("r", "f1.obj"))[3], [[0, 1, 2]])
 
     def test_uv_seams_survive_in_obj(self):
         # Per-corner UVs (each face its own 'vt'), as DCC tools write seams.
@@ -432,15 +472,6 @@ class report_and_usage(cli_case):
 
 
 class bad_input(cli_case):
-    def fails_on(self, name, content, *says, code=1):
-        p = self.path(name)
-        with open(p, "wb") as f:
-            f.write(content if isinstance(content, bytes) else content.encode())
-        err = self.assert_fails(code, p, self.end, "-n", 3, "-o", self.path("out", "f%d.obj"), says=says)
-        self.assertIn(name, err)
-        self.assertEqual(len(err.strip().splitlines()), 1, "one clear line: " + err)
-        return err
-
     def test_missing_unsupported_empty_garbage(self):
         self.assert_fails(1, self.path("nope.obj"), self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), says=["nope.obj", "no such file"])
         self.fails_on("mesh.xyz", "v 0 0 0\n", "unsupported format")
