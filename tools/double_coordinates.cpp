@@ -10,38 +10,6 @@
 
 namespace tween {
 
-obj_scan scan_obj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  obj_scan out;
-  std::string line;
-  while (std::getline(in, line)) {
-    const std::size_t i = line.find_first_not_of(" \t");
-    if (i == std::string::npos || i + 1 >= line.size() || (line[i + 1] != ' ' && line[i + 1] != '\t')) continue;
-    if (line[i] == 'f') ++out.faces;
-    if (line[i] == 'o' || line[i] == 'g') {
-      std::string name = line.substr(i + 2);
-      while (!name.empty() && (name.back() == '\r' || name.back() == ' ' || name.back() == '\t')) name.pop_back();
-      const std::size_t lead = name.find_first_not_of(" \t");
-      out.blocks.push_back({line[i], lead == std::string::npos ? std::string() : name.substr(lead),
-                            std::uint64_t(out.vertices.size())});
-    }
-    if (line[i] != 'v') continue;
-    const char* p = line.c_str() + i + 1;
-    double c[3] = {0, 0, 0};
-    for (double& x : c) {
-      char* next = nullptr;
-      x = std::strtod(p, &next);
-      if (next == p) {  // not a number: OpenMesh will not read it either
-        x = std::numeric_limits<double>::quiet_NaN();
-        break;
-      }
-      p = next;
-    }
-    out.vertices.emplace_back(c[0], c[1], c[2]);
-  }
-  return out;
-}
-
 /// The vertices of an ASCII OFF file, parsed in double.
 std::vector<vec3d> scan_off(const std::string& path, std::uint64_t count) {
   std::ifstream in(path, std::ios::binary);

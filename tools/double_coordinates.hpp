@@ -1,7 +1,7 @@
 #pragma once
-// The coordinates of text formats parsed again in double: OpenMesh rounds
-// OBJ and OFF coordinates to float. Also the counts and words OpenMesh
-// passes over in silence.
+// The coordinates of OFF text parsed again in double (OpenMesh rounds them
+// to float), the words OpenMesh passes over in silence, and what the OBJ
+// reader gathers for the parts.
 
 #include <cstdint>
 #include <optional>
@@ -20,14 +20,13 @@ struct obj_block {
   std::uint64_t first_vertex = 0;
 };
 
-/// The 'v' lines of an OBJ file in double (NaN for an unreadable
-/// coordinate), the number of its 'f' lines, and its 'o' and 'g' lines.
+/// The 'v' lines of an OBJ file in double, the number of its faces, and its
+/// 'o' and 'g' lines (read_obj.cpp fills it as it reads).
 struct obj_scan {
   std::vector<vec3d> vertices;
   std::uint64_t faces = 0;
   std::vector<obj_block> blocks;
 };
-obj_scan scan_obj(const std::string& path);
 
 /// The first `count` vertices of an ASCII OFF file, in double.
 std::vector<vec3d> scan_off(const std::string& path, std::uint64_t count);
