@@ -28,6 +28,7 @@
 
 #include "console.hpp"
 #include "match.hpp"
+#include "match_geometry.hpp"
 #include "motion_plan.hpp"
 #include "parts.hpp"
 #include "read_scene.hpp"
@@ -61,6 +62,8 @@ struct settings {
   std::string turns;
   std::string parts = "auto";
   std::string match_parts = "auto";
+  std::string match = "index";
+  std::string symmetry = "error";
 };
 
 /// The comma-separated numbers of `text`, each read whole by `read` (as
@@ -238,6 +241,38 @@ std::vector<std::future<scene>> read_all(const std::vector<std::string>& paths) 
   return out;
 }
 
+/// One pose of a single-body scene in START's vertex order (--match).
+/// auto: by index when the poses list the same faces and the index fit is
+/// rigid, else by geometry, and if that fails too, by index (whose error
+/// then explains).
+matched_pose match_pose(const settings& s, const scene& start, scene&& pose, const std::string& path, messages& say) {
+  geometry_options g;
+  g.tolerance = s.tolerance * bbox_diagonal(start.geometry.positions);
+  g.smallest = s.symmetry == "smallest";
+  std::vector<std::string> warnings;
+  auto by_geometry = [&] {
+    matched_pose m = match_by_geometry(start, s.inputs[0], std::move(pose), path, g, warnings);
+    for (const auto& w : warnings) say.warn(w);
+    return m;
+  };
+  if (s.match == "geometry") return by_geometry();
+  const mesh& a = start.geometry;
+  const mesh& b = pose.geometry;
+  if (s.match == "auto" && a.positions.size() == b.positions.size()) {
+    const bool same_faces = a.face_sizes == b.face_sizes && a.face_indices == b.face_indices;
+    if (!same_faces || !(posetween::fit_rigid(a.positions, b.positions).rms <= g.tolerance)) {
+      try {
+        matched_pose m = by_geometry();
+        say.info(path + ": vertices matched by geometry (its order or faces differ from " + s.inputs[0] + "'s)");
+        return m;
+      } catch (const io_error&) {
+        // fall through: the index match says what is wrong
+      }
+    }
+  }
+  return match_by_index(start, s.inputs[0], std::move(pose), path);
+}
+
 poses read_poses(const settings& s, messages& say) {
   const parts_mode mode = s.parts == "whole" ? parts_mode::whole
                           : s.parts == "components" ? parts_mode::components : parts_mode::automatic;
@@ -257,8 +292,11 @@ poses read_poses(const settings& s, messages& say) {
       out.parts = parts_of(out.start, mode, stem);
       out.keys.push_back(match_start(out.start, s.inputs[0]));
     } else if (out.parts.size() == 1 && mode != parts_mode::components) {
-      out.keys.push_back(match_by_index(out.start, s.inputs[0], std::move(pose), s.inputs[i]));
+      out.keys.push_back(match_pose(s, out.start, std::move(pose), s.inputs[i], say));
     } else {
+      if (s.match == "geometry")
+        throw usage_error("--match geometry matches one body; this scene has " + std::to_string(out.parts.size()) +
+                          " parts (--parts whole to match it as one)");
       const std::vector<part> parts = parts_of(pose, mode, stem);
       const double tolerance = s.tolerance * bbox_diagonal(out.start.geometry.positions);
       const scene_parts a{out.start, out.parts, s.inputs[0]}, b{pose, parts, s.inputs[i]};
@@ -467,6 +505,14 @@ void add_options(CLI::App& app, settings& s) {
   app.add_option("--match-parts", s.match_parts, "how parts pair across poses: auto (name if the names agree, else\n"
                                                  "order), name, order, nearest (least travel among same shapes)")
       ->check(CLI::IsMember({"auto", "name", "order", "nearest"}))
+      ->capture_default_str();
+  app.add_option("--match", s.match, "vertex correspondence: index (same order), geometry (found from the\n"
+                                     "shapes, same vertex set), auto (index if it fits, else geometry)")
+      ->check(CLI::IsMember({"index", "geometry", "auto"}))
+      ->capture_default_str();
+  app.add_option("--symmetry", s.symmetry, "a symmetric shape under --match geometry: error (default) or\n"
+                                           "smallest (the symmetry that turns least, with a warning)")
+      ->check(CLI::IsMember({"error", "smallest"}))
       ->capture_default_str();
   app.add_option("--end-condition", s.ends, "smooth paths at the first and last key: chord (scipy's) or natural")
       ->check(CLI::IsMember({"chord", "natural"}))

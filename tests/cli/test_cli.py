@@ -1150,5 +1150,68 @@ class scenes(cli_case):
                           "--parts", "bits")
 
 
+class matching(cli_case):
+    """--match geometry and --symmetry: the correspondence from the shapes."""
+
+    def test_permuted_vertices_are_matched_exactly(self):
+        # The test torus has one symmetry (a half turn about x): the matcher
+        # finds it (below). Bumped at random, it has none.
+        bumpy = self.v + np.random.default_rng(9).normal(0, 0.02, self.v.shape)
+        mf.write_obj(self.start, bumpy, self.faces, uv=self.uv)
+        mf.write_obj(self.end, ROT.apply(bumpy) + TRANS, self.faces, uv=self.uv)
+        perm = np.random.default_rng(4).permutation(len(self.v))
+        inverse = np.argsort(perm)
+        moved = ROT.apply(bumpy) + TRANS
+        faces = [[int(inverse[i]) for i in f] for f in self.faces]  # the faces renumbered with the vertices
+        mf.write_obj(self.path("perm.obj"), moved[perm], faces)
+        self.assert_ok(self.start, self.end, "-n", 5, "-o", self.path("ref", "f%d.obj"), "--precision", 17)
+        for how in ("geometry", "auto"):
+            _, err = self.assert_ok(self.start, self.path("perm.obj"), "-n", 5, "-o", self.path(how, "f%d.obj"),
+                                    "--precision", 17, "--match", how)
+            if how == "auto":
+                self.assertIn("vertices matched by geometry", err)
+            for k in range(5):  # START's order and faces, the same frames as the unpermuted run
+                self.assertEqual(open(self.path(how, "f%d.obj" % k)).read(), open(self.path("ref", "f%d.obj" % k)).read())
+        # By index (the default) the renumbered faces do not match.
+        self.assert_fails(1, self.start, self.path("perm.obj"), "-n", 5, "-o", self.path("x", "f%d.obj"),
+                          says=["faces differ"])
+
+    def test_symmetric_shapes_are_counted_not_guessed(self):
+        cube_s, cube_e = os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj")
+        self.assert_fails(1, cube_s, cube_e, "-n", 4, "-o", self.path("c", "f_%02d.stl"), "--match", "geometry",
+                          says=["is symmetric: 24 rigid motions", "--symmetry smallest"])
+        _, err = self.assert_ok(cube_s, cube_e, "-n", 4, "-o", self.path("c", "f_%02d.stl"), "--match", "geometry",
+                                "--symmetry", "smallest")
+        self.assertIn("24 symmetries", err)
+        end = mf.read_obj(cube_e)[0]
+        last = mf.read_stl_binary(self.path("c", "f_03.stl"))
+        # Every corner of the last frame is a corner of END (float32 STL).
+        for p in last.reshape(-1, 3):
+            self.assertLess(np.min(np.linalg.norm(end - p, axis=1)), 1e-5)
+        v, f = mf.box((1, 2, 3))
+        mf.write_obj(self.path("b0.obj"), v, f)
+        mf.write_obj(self.path("b1.obj"), ROT.apply(v) + TRANS, f)
+        self.assert_fails(1, self.path("b0.obj"), self.path("b1.obj"), "-n", 3, "-o", self.path("b", "f%d.obj"),
+                          "--match", "geometry", says=["4 rigid motions"])
+        # The test torus: (x, y, z) -> (x, -y, -z) maps its vertex grid onto itself.
+        self.assert_fails(1, self.start, self.end, "-n", 3, "-o", self.path("t", "f%d.obj"), "--match", "geometry",
+                          says=["2 rigid motions"])
+
+    def test_mirrored_scaled_and_unrelated_shapes_say_so(self):
+        mirrored = self.v * [-1, 1, 1]
+        mf.write_obj(self.path("mirror.obj"), ROT.apply(mirrored) + TRANS, self.faces)
+        self.assert_fails(1, self.start, self.path("mirror.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                          "--match", "geometry", says=["mirror image"])
+        mf.write_obj(self.path("big.obj"), ROT.apply(self.v * 1.5) + TRANS, self.faces)
+        self.assert_fails(1, self.start, self.path("big.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                          "--match", "geometry", says=["scaled by 1.5"])
+        other = self.v + np.random.default_rng(2).normal(0, 0.05, self.v.shape)
+        mf.write_obj(self.path("other.obj"), other, self.faces)
+        self.assert_fails(1, self.start, self.path("other.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                          "--match", "geometry", says=["no rigid motion maps", "vertices within the tolerance"])
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), "--match", "shape")
+        self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), "--symmetry", "any")
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)

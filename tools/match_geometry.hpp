@@ -1,0 +1,51 @@
+#pragma once
+// Matching by geometry (--match geometry): the vertex correspondence of two
+// poses of the same vertex set listed in different orders, found from the
+// shapes alone, exactly and deterministically, with the symmetric case
+// reported instead of guessed.
+//
+// Method: a congruence test. Two anchor vertices of START are chosen by the
+// rarity of their distance to the centroid; every pair of END vertices at
+// the same distances (within the tolerance) proposes one rigid frame; a
+// hypothesis is kept when every START vertex then finds its own END vertex
+// within the tolerance, one to one (a hash grid of END's vertices). The
+// kept hypotheses, refitted over all pairs, are the shape's symmetries that
+// map START onto END; they are counted. Bounded: at most max_hypotheses
+// frames are tried.
+// Refuses (io_error naming the files): different vertex counts (welded or
+// remeshed surfaces are not handled yet), a scaled copy ("scaled by s"), a
+// mirror image, a collinear or one-point shape, no fit (the best share of
+// vertices matched), and a symmetric shape unless `smallest` is asked for.
+
+#include <string>
+#include <vector>
+
+#include <posetween/rigid.hpp>
+
+#include "match.hpp"
+#include "scene.hpp"
+
+namespace tween {
+
+struct geometry_options {
+  double tolerance = 0;   ///< absolute: how far a moved START vertex may be from its END vertex
+  bool smallest = false;  ///< of several symmetries, take the one that turns least (else: an error)
+  std::size_t max_hypotheses = 200000;
+};
+
+struct geometry_match {
+  std::vector<std::uint32_t> partner;  ///< END vertex of each START vertex
+  std::size_t symmetries = 0;          ///< proper rigid motions that fit
+  posetween::rigidd transform;         ///< START -> END, refitted over all pairs
+};
+
+geometry_match match_geometry(const mesh& start, const std::string& start_path, const mesh& pose,
+                              const std::string& pose_path, const geometry_options& options);
+
+/// `pose` in START's vertex order, through match_geometry; warnings (a
+/// symmetry resolved by `smallest`) go to `warnings`.
+matched_pose match_by_geometry(const scene& start, const std::string& start_path, scene&& pose,
+                               const std::string& pose_path, const geometry_options& options,
+                               std::vector<std::string>& warnings);
+
+}  // namespace tween
