@@ -3,13 +3,17 @@
 # registry for the glTF validator used by the tests). Safe to run again.
 #   scripts/install-deps.sh            build, test and benchmark dependencies
 #   scripts/install-deps.sh --render   also Blender, ffmpeg and NumPy for rendering
+#   scripts/install-deps.sh --fuzz     also clang-14 and Debian's OpenMesh source
+#                                      for scripts/fuzz.sh (enables deb-src)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 render=0
+fuzz=0
 for arg in "$@"; do
   case "$arg" in
     --render) render=1 ;;
+    --fuzz) fuzz=1 ;;
     *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done
@@ -23,12 +27,25 @@ fi
 packages=(build-essential cmake pkg-config
           libglm-dev libopenmesh-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev
           catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy
-          assimp-testmodels)  # outside models for the tests (Khronos glTF samples)
+          assimp-testmodels   # outside models for the tests (Khronos glTF samples)
+          libclang-rt-14-dev) # FuzzedDataProvider.h, for the fuzz targets' replay tests
 # Node.js runs the glTF validator in the tests; keep a Node the machine already has.
 command -v node >/dev/null || packages+=(nodejs)
 command -v npm >/dev/null || packages+=(npm)
 if [ "$render" -eq 1 ]; then
   packages+=(blender ffmpeg)
+fi
+if [ "$fuzz" -eq 1 ]; then
+  # libFuzzer, ASan and UBSan come with clang's runtime (only Recommended by
+  # clang-14, hence named); dpkg-dev unpacks source packages.
+  packages+=(clang-14 libclang-rt-14-dev dpkg-dev)
+  # scripts/fuzz.sh compiles OpenMesh's Core from Debian's source package
+  # (apt-get source), which needs the deb-src entries of Debian's archive.
+  src=/etc/apt/sources.list.d/posetween-debian-src.sources
+  if ! grep -rqs "^Types:.*deb-src\|^deb-src" /etc/apt/sources.list /etc/apt/sources.list.d/; then
+    printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm bookworm-updates\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' |
+      "${sudo_cmd[@]}" tee "$src" >/dev/null
+  fi
 fi
 
 export DEBIAN_FRONTEND=noninteractive

@@ -101,6 +101,37 @@ TEST_CASE("fit_rigid: relative precision does not depend on the units", "[fit]")
   }
 }
 
+TEST_CASE("fit_rigid: coordinates too large to square, and very heavy weights, still fit", "[fit]") {
+  // Found by the fuzzer (fuzz/regressions/fit): finite points whose moments
+  // overflow were called non_finite. They are fitted scaled by a power of
+  // two, exactly, so the relative precision is that of any other size.
+  for (double size : {1e155, 1e200, 1e300}) {
+    const rigidd x{random_rotation(), random_vector(size)};
+    const auto a = random_cloud(50, size);
+    const auto f = fit_rigid(a, moved(a, x));
+    INFO("size " << size);
+    REQUIRE(f.status == fit_status::ok);
+    CHECK(rot_error(f.transform.rotation, x.rotation) <= 1e-12);
+    CHECK(dist(f.transform.translation, x.translation) <= 1e-12 * size);
+    CHECK(double(f.rms) <= 1e-13 * size);
+    CHECK(std::isfinite(f.max_error));
+  }
+  const rigidd x{random_rotation(), random_vector(3)};
+  const auto a = random_cloud(20);
+  std::vector<double> w(a.size(), 1e307);
+  w[3] = 1.7e308;
+  fit_options<double> o;
+  o.weights = w.data();
+  o.weight_count = w.size();
+  const auto f = fit_rigid(a, moved(a, x), o);
+  REQUIRE(f.status == fit_status::ok);
+  CHECK(rot_error(f.transform.rotation, x.rotation) <= 1e-12);
+  // Truly non-finite input is still refused.
+  auto b = a;
+  b[2].y = 1e308 * 10;
+  CHECK(fit_rigid(b, moved(a, x)).status == fit_status::non_finite);
+}
+
 TEST_CASE("fit_rigid: a unit object far from the origin", "[fit]") {
   for (double far : {1e3, 1e6}) {
     double worst = 0;

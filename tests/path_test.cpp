@@ -354,6 +354,24 @@ TEST_CASE("path: bad input comes back as a status", "[path]") {
   CHECK(p.status() == path_status::ok);
   CHECK(p.iterations() <= 10);
   CHECK(std::string(to_string(path_status::not_converged)) == "not_converged");
+  // Found by the fuzzer (fuzz/regressions/path): natural ends, keys near
+  // half turns, times 0.01 s apart next to 10 s apart: 158 iterations, past
+  // the old default of 50.
+  {
+    std::vector<rigidd> hard = {
+        {quatd{0.653737128, -0.374125212, 0.657767534, 0}.normalized(), {-584.313721, -578.155518, -1000}},
+        {quatd{-0.58941406, -0.552432299, 0.589414656, 0}.normalized(), {-239.215683, -239.222717, -239.215729}},
+        {quatd{0.607242346, -0.512360692, 0.607242346, 0}.normalized(), {-579.901917, 1000, -1000}},
+        {quatd{0.109998979, -0.703863978, 0.0690062791, -0.698365152}.normalized(), {1000, -1000, -999.963989}}};
+    path_options<double> n;
+    n.kind = path_kind::smooth;
+    n.ends = end_condition::natural;
+    const v at{-2.421875, -2.4118750095367432, 7.5881252288818359, 17.588125228881836};
+    const auto hp = make_path(hard, at, n);
+    REQUIRE(hp.status() == path_status::ok);
+    CHECK(hp.iterations() > 50);
+    for (std::size_t i = 0; i < hard.size(); ++i) CHECK(angle_between(hp.at(at[i]).rotation, hard[i].rotation) <= 1e-12);
+  }
 }
 
 TEST_CASE("path: 10,000 smooth keys", "[path]") {

@@ -1,5 +1,5 @@
 #pragma once
-// The three ways a tween_cli run fails, by exit status.
+// The ways a tween_cli run fails, by exit status.
 
 #include <stdexcept>
 
@@ -14,6 +14,11 @@ struct io_error : std::runtime_error {
 /// one rigid motion, an interrupted run.
 struct run_error : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+/// A run stopped by SIGINT or SIGTERM (exit 128 + the signal), its outputs
+/// rolled back.
+struct interrupted_error : run_error {
+  using run_error::run_error;
 };
 /// Wrong or conflicting arguments (exit 2).
 struct usage_error : std::runtime_error {

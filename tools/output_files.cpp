@@ -1,10 +1,14 @@
 #include "output_files.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <shared_mutex>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -14,6 +18,20 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string reason(int err) { return std::strerror(err); }
+
+/// Every file operation of every output_set holds this gate shared; the
+/// emergency exit (abandon_all) takes it exclusively and never gives it
+/// back, so that no file appears after it has cleaned up. The registry of
+/// live sets changes under the exclusive lock. Never destroyed: the
+/// signal watcher may use it while the process exits.
+std::shared_mutex& gate() {
+  static auto* m = new std::shared_mutex;
+  return *m;
+}
+std::vector<output_set*>& registry() {
+  static auto* r = new std::vector<output_set*>;
+  return *r;
+}
 }  // namespace
 
 std::string frame_pattern::path(long number) const {
@@ -61,13 +79,33 @@ std::optional<frame_pattern> parse_pattern(const std::string& path) {
   return p;
 }
 
-output_set::output_set(std::vector<std::string> inputs) : inputs_(std::move(inputs)) {}
+output_set::output_set(std::vector<std::string> inputs) : inputs_(std::move(inputs)) {
+  std::unique_lock lock(gate());
+  registry().push_back(this);
+}
 
 output_set::~output_set() {
   if (!committed_) rollback();
+  std::unique_lock lock(gate());
+  auto& r = registry();
+  r.erase(std::remove(r.begin(), r.end(), this), r.end());
+}
+
+bool output_set::any_planned() {
+  std::shared_lock lock(gate());
+  for (const output_set* s : registry())
+    if (!s->entries_.empty() || !s->created_dirs_.empty()) return true;
+  return false;
+}
+
+void output_set::abandon_all() noexcept {
+  gate().lock();  // held until the process ends
+  for (output_set* s : registry())
+    if (!s->committed_) s->rollback_locked();
 }
 
 void output_set::plan(const std::vector<std::string>& finals) {
+  std::shared_lock lock(gate());
   for (const auto& f : finals) {
     const fs::path path(f);
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
@@ -97,6 +135,7 @@ void output_set::plan(const std::vector<std::string>& finals) {
 }
 
 void output_set::write(std::size_t i, const std::string& bytes) {
+  std::shared_lock lock(gate());
   entry& e = entries_[i];
   const int fd = ::open(e.temp_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw io_error(e.final_path + ": cannot create: " + reason(errno));
@@ -118,6 +157,7 @@ void output_set::write(std::size_t i, const std::string& bytes) {
 }
 
 void output_set::commit() {
+  std::shared_lock lock(gate());
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     entry& e = entries_[i];
     if (!e.written) continue;
@@ -125,7 +165,7 @@ void output_set::commit() {
       const int err = errno;
       for (std::size_t j = 0; j < i; ++j)  // undo this run's new files
         if (!entries_[j].existed) ::unlink(entries_[j].final_path.c_str());
-      rollback();
+      rollback_locked();
       throw io_error(e.final_path + ": cannot move into place: " + reason(err));
     }
     e.written = false;
@@ -134,6 +174,11 @@ void output_set::commit() {
 }
 
 void output_set::rollback() noexcept {
+  std::shared_lock lock(gate());
+  rollback_locked();
+}
+
+void output_set::rollback_locked() noexcept {
   for (auto& e : entries_) {
     if (e.written) ::unlink(e.temp_path.c_str());
     e.written = false;

@@ -4,7 +4,8 @@
 // a temporary name in its target directory and renamed into place only when
 // the whole run has succeeded; a failed or interrupted run removes its
 // temporary files and the directories it created. Input files are never
-// overwritten.
+// overwritten. A process that must end at once (interrupt.hpp) removes the
+// temporary files of every live set with abandon_all.
 
 #include <cstddef>
 #include <optional>
@@ -53,7 +54,16 @@ class output_set {
   /// Removes every temporary file and created directory. Idempotent.
   void rollback() noexcept;
 
+  /// True if some live set has planned files (or created directories).
+  static bool any_planned();
+  /// Rolls back every live set that has not committed and stops every set
+  /// from touching a file again; for a process about to _exit. Waits for
+  /// the file operations under way (one frame's write each).
+  static void abandon_all() noexcept;
+
  private:
+  void rollback_locked() noexcept;
+
   struct entry {
     std::string final_path, temp_path;
     bool written = false;

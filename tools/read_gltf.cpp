@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
+#include <limits>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -93,14 +95,90 @@ bool load_image_nothing(tinygltf::Image*, const int, std::string*, std::string*,
   return true;  // posetween moves geometry; images are neither needed nor checked
 }
 
-tinygltf::Model load_model(const std::string& path) {
+/// tinygltf's file reader for external buffers and images: regular files
+/// only (never a FIFO, a device such as /dev/zero, a directory), read once
+/// to the size they have when opened.
+bool read_external(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  try {
+    const std::uint64_t size = regular_file_size(path);
+    const std::string bytes = read_bytes(path, size);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const io_error& e) {
+    if (err) *err += e.what();
+    return false;
+  }
+}
+
+bool exists_regular(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+/// How deeply the JSON text nests arrays and objects (outside strings),
+/// stopping as soon as it exceeds `limit`. tinygltf converts `extras` and
+/// `extensions` recursively: a document nested thousands deep overflows the
+/// stack there, so it is refused before tinygltf sees it.
+int json_depth(const char* p, const char* end, int limit) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (; p < end; ++p) {
+    const char c = *p;
+    if (in_string) {
+      if (c == '\\') ++p;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) break;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+/// Deeper than any glTF needs (the schema nests about 6 levels; `extras` are
+/// free-form), shallow enough for tinygltf's recursion on a small stack.
+constexpr int max_json_depth = 64;
+
+/// The JSON chunk of a GLB (the whole text of a .gltf), or a refusal.
+std::pair<const char*, const char*> json_text(const std::string& path, const std::string& bytes, bool binary) {
+  const char* begin = bytes.data();
+  const char* end = begin + bytes.size();
+  if (!binary) return {begin, end};
+  std::uint32_t header[5];
+  if (bytes.size() < sizeof header) fail(path, "not a valid GLB file: shorter than its header");
+  std::memcpy(header, begin, sizeof header);
+  if (header[0] != 0x46546C67u) fail(path, "not a valid GLB file: no 'glTF' magic");
+  if (header[4] != 0x4E4F534Au) fail(path, "not a valid GLB file: its first chunk is not JSON");
+  if (header[3] > bytes.size() - sizeof header) fail(path, "not a valid GLB file: its JSON chunk reaches past the end");
+  return {begin + sizeof header, begin + sizeof header + header[3]};
+}
+
+tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
+  const bool binary = format_of(path) == mesh_format::glb;
+  const std::string bytes = read_bytes(path, size);
+  const auto [json_begin, json_end] = json_text(path, bytes, binary);
+  if (json_depth(json_begin, json_end, max_json_depth) > max_json_depth)
+    fail(path, "its JSON nests deeper than " + std::to_string(max_json_depth) + " levels");
+
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(load_image_nothing, nullptr);
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = exists_regular;
+  fs.ExpandFilePath = tinygltf::ExpandFilePath;  // the identity in tinygltf 2.7 (no wordexp)
+  fs.ReadWholeFile = read_external;
+  fs.WriteWholeFile = nullptr;
+  loader.SetFsCallbacks(fs);
   tinygltf::Model model;
   std::string err, warn;
-  const bool binary = format_of(path) == mesh_format::glb;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       unsigned(bytes.size()), dir)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), dir);
   if (!ok) {
     std::string why = err.empty() ? "tinygltf could not read it" : err;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
@@ -116,24 +194,42 @@ class scene_builder {
  public:
   scene_builder(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
 
-  void visit(int index, int parent_index, const glm::dmat4& parent) {
-    if (index < 0 || std::size_t(index) >= model_.nodes.size()) fail(path_, "a scene refers to a missing node");
-    if (std::find(visiting_.begin(), visiting_.end(), index) != visiting_.end())
-      fail(path_, "its node hierarchy has a cycle");
-    visiting_.push_back(index);
-    const auto& node = model_.nodes[std::size_t(index)];
-    const glm::dmat4 local = local_matrix(node);
-    const glm::dmat4 world = parent * local;
-    if (out_.nodes.size() < model_.nodes.size()) out_.nodes.resize(model_.nodes.size());
-    scene_node& info = out_.nodes[std::size_t(index)];
-    info.name = node.name;
-    info.parent = parent_index;
-    info.mesh = node.mesh;
-    info.local = local;
-    info.world = world;
-    if (node.mesh >= 0) add_mesh_node(index, node, world);
-    for (const int child : node.children) visit(child, index, world);
-    visiting_.pop_back();
+  /// Walks the tree under each root without recursion (a chain of 100,000
+  /// nodes is a valid file): every node at most once, so a cycle or a node
+  /// with two parents is refused, not walked forever or exponentially.
+  /// Counts the vertices it will create first, against `budget`.
+  void walk(const std::vector<int>& roots, std::uint64_t budget) {
+    std::vector<bool> seen(model_.nodes.size(), false);
+    struct item {
+      int node, parent;
+    };
+    std::vector<item> order, todo;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) todo.push_back({*it, -1});
+    std::uint64_t vertices = 0;
+    while (!todo.empty()) {
+      const item at = todo.back();
+      todo.pop_back();
+      if (at.node < 0 || std::size_t(at.node) >= model_.nodes.size()) fail(path_, "a scene refers to a missing node");
+      if (seen[std::size_t(at.node)]) fail(path_, "its node hierarchy has a cycle or a node with two parents");
+      seen[std::size_t(at.node)] = true;
+      order.push_back(at);
+      const auto& node = model_.nodes[std::size_t(at.node)];
+      vertices += vertices_of(node.mesh);
+      if (vertices > budget)
+        fail(path_, "its nodes instance more than " + std::to_string(budget) + " vertices, more than a file of its size can mean");
+      for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) todo.push_back({*c, at.node});
+    }
+    out_.nodes.resize(model_.nodes.size());
+    for (const item& at : order) {  // depth first, parents before children
+      const auto& node = model_.nodes[std::size_t(at.node)];
+      scene_node& info = out_.nodes[std::size_t(at.node)];
+      info.name = node.name;
+      info.parent = at.parent;
+      info.mesh = node.mesh;
+      info.local = local_matrix(node);
+      info.world = at.parent < 0 ? info.local : out_.nodes[std::size_t(at.parent)].world * info.local;
+      if (node.mesh >= 0) add_mesh_node(at.node, node, info.world);
+    }
   }
 
   scene finish() {
@@ -203,8 +299,12 @@ class scene_builder {
   void add_triangles(const tinygltf::Primitive& prim, std::size_t base, std::size_t count, bool flip) {
     std::vector<std::uint32_t> idx;
     if (prim.indices >= 0) {
+      const int type = std::size_t(prim.indices) < model_.accessors.size() ? model_.accessors[std::size_t(prim.indices)].componentType : -1;
+      if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        fail(path_, "indices: not an accessor of unsigned integers");
       for (const double v : read_accessor(model_, prim.indices, 1, path_, "indices")) {
-        if (v >= double(count)) fail(path_, "an index points past the end of its primitive's vertices");
+        if (!(v >= 0 && v < double(count))) fail(path_, "an index points past the end of its primitive's vertices");
         idx.push_back(std::uint32_t(v));
       }
     } else {
@@ -220,22 +320,43 @@ class scene_builder {
     }
   }
 
+  /// The POSITION vertices of mesh `index` (0 for none or a bad index, which
+  /// add_mesh_node refuses later).
+  std::uint64_t vertices_of(int index) const {
+    if (index < 0 || std::size_t(index) >= model_.meshes.size()) return 0;
+    std::uint64_t n = 0;
+    for (const auto& prim : model_.meshes[std::size_t(index)].primitives) {
+      const auto it = prim.attributes.find("POSITION");
+      if (it == prim.attributes.end() || it->second < 0 || std::size_t(it->second) >= model_.accessors.size()) continue;
+      // As many as the view can hold (3 bytes a vertex at the least); a
+      // count past that is refused when the accessor is read.
+      const auto& a = model_.accessors[std::size_t(it->second)];
+      if (a.bufferView >= 0 && std::size_t(a.bufferView) < model_.bufferViews.size())
+        n += std::min<std::uint64_t>(a.count, model_.bufferViews[std::size_t(a.bufferView)].byteLength / 3);
+    }
+    return n;
+  }
+
   const std::string& path_;
   const tinygltf::Model& model_;
   scene out_;
-  std::vector<int> visiting_;
   bool all_normals_ = true, all_texcoords_ = true;
   std::size_t skipped_ = 0;
 };
 
 }  // namespace
 
-scene read_gltf(const std::string& path) {
-  const tinygltf::Model model = load_model(path);
+scene read_gltf(const std::string& path, std::uint64_t size) {
+  const tinygltf::Model model = load_model(path, size);
   const int scene_index =
       model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
   scene_builder b(path, model);
-  for (const int root : model.scenes[std::size_t(scene_index)].nodes) b.visit(root, -1, glm::dmat4(1.0));
+  // Instancing repeats a mesh's vertices per node: at most what 64 times the
+  // file's bytes would hold as doubles, plus a million, and never past the
+  // 32-bit vertex indices.
+  const std::uint64_t budget = std::min<std::uint64_t>(std::numeric_limits<std::uint32_t>::max(),
+                                                       64 * size / 24 + 1000000);
+  b.walk(model.scenes[std::size_t(scene_index)].nodes, budget);
   return b.finish();
 }
 

@@ -221,10 +221,7 @@ class obj_parser {
 }  // namespace
 
 scene read_obj(const std::string& path, std::uint64_t size) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes(std::size_t(size), '\0');
-  in.read(&bytes[0], std::streamsize(size));
-  bytes.resize(std::size_t(in.gcount()));
+  const std::string bytes = read_bytes(path, size);
   obj_parser parser(path);
   const char* p = bytes.data();
   const char* end = p + bytes.size();

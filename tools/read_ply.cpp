@@ -126,8 +126,8 @@ header parse_header(const std::string& path, const std::string& bytes) {
 /// Reads values of the body, ASCII or binary.
 class body_reader {
  public:
-  body_reader(const std::string& path, const std::string& bytes, const header& h)
-      : path_(path), p_(bytes.data() + h.body), end_(bytes.data() + bytes.size()), format_(h.format) {}
+  body_reader(const std::string& bytes, const header& h)
+      : p_(bytes.data() + h.body), end_(bytes.data() + bytes.size()), format_(h.format) {}
 
   double value(ply_type t) {
     if (format_ == header::ascii) return text(t);
@@ -173,7 +173,6 @@ class body_reader {
     return v;
   }
 
-  const std::string& path_;
   const char* p_;
   const char* end_;
   int format_;
@@ -240,6 +239,11 @@ void read_faces(const std::string& path, const element& e, body_reader& in, mesh
 }
 
 void skip(const element& e, body_reader& in) {
+  // An element without properties takes no bytes, however many it counts
+  // (the fuzzer's 'element junk 4000000000' looped for seconds; 2^64 would
+  // have looped for ever): nothing to skip. Any other instance takes at
+  // least a byte, so the loop below ends with the file.
+  if (e.properties.empty()) return;
   for (std::uint64_t i = 0; i < e.count; ++i)
     for (const property& p : e.properties) {
       const double count = p.list ? in.value(p.count_type) : 1;
@@ -251,13 +255,10 @@ void skip(const element& e, body_reader& in) {
 
 scene read_ply(const std::string& path, std::uint64_t size) {
   const declared_counts declared = check_ply_header(path, size);  // before anything is allocated
-  std::ifstream file(path, std::ios::binary);
-  std::string bytes(std::size_t(size), '\0');
-  file.read(&bytes[0], std::streamsize(size));
-  bytes.resize(std::size_t(file.gcount()));
+  const std::string bytes = read_bytes(path, size);
   const header h = parse_header(path, bytes);
   scene out;
-  body_reader in(path, bytes, h);
+  body_reader in(bytes, h);
   bool vertices = false;
   try {
     for (const element& e : h.elements) {

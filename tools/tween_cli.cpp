@@ -27,6 +27,7 @@
 #include <posetween/posetween.hpp>
 
 #include "console.hpp"
+#include "interrupt.hpp"
 #include "match.hpp"
 #include "match_geometry.hpp"
 #include "motion_plan.hpp"
@@ -38,8 +39,6 @@ namespace {
 
 using namespace tween;
 
-std::atomic<bool> interrupted{false};
-extern "C" void on_signal(int) { interrupted = true; }
 
 struct settings {
   std::vector<std::string> inputs;
@@ -449,7 +448,8 @@ int run(const settings& s, nlohmann::json& report, messages& say) {
   } catch (const std::invalid_argument& e) {
     throw usage_error(e.what());
   }
-  write_frames(plan, start, s.inputs[0], spec, outputs, interrupted);
+  if (interrupt_flag()) throw interrupted_error("interrupted");
+  write_frames(plan, start, s.inputs[0], spec, outputs, interrupt_flag());
   outputs.commit();
   const auto t3 = clock::now();
 
@@ -534,6 +534,10 @@ int run_and_report(const settings& s) {
     std::cerr << "tween_cli: usage: " << e.what() << "\n(run tween_cli --help for the options)\n";
     error = e.what();
     code = 2;
+  } catch (const interrupted_error&) {
+    error = "interrupted by " + signal_name(interrupt_signal());
+    std::cerr << "tween_cli: " << error << "; nothing was written\n";
+    code = 128 + interrupt_signal();
   } catch (const std::exception& e) {
     std::cerr << "tween_cli: error: " << e.what() << '\n';
     error = e.what();
@@ -557,8 +561,7 @@ int main(int argc, char** argv) {
   ::omout().disable();
   ::omerr().disable();
   std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit becomes a write error we report
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  watch_interrupts("tween_cli");  // before any thread: see interrupt.hpp
 
   settings s;
   CLI::App app{

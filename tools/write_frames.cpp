@@ -62,7 +62,7 @@ void write_scene_animation(const motion_plan& plan, const scene& start, const st
   }
   std::string bytes;
   encode_gltf_scene(bytes, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
-  if (interrupted) throw run_error("interrupted");
+  if (interrupted) throw interrupted_error("interrupted");
   outputs.write(0, bytes);
 }
 
@@ -72,7 +72,7 @@ void write_animation(const motion_plan& plan, const mesh& start, const output_sp
   for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
   std::string bytes;
   encode_gltf_animation(bytes, spec.format == mesh_format::glb, nodes);
-  if (interrupted) throw run_error("interrupted");
+  if (interrupted) throw interrupted_error("interrupted");
   outputs.write(0, bytes);
 }
 
@@ -107,7 +107,7 @@ class sequence_writer {
       bar.update(done_);
     }
     if (failed_) throw io_error(error_);
-    if (interrupted_) throw run_error("interrupted; no frames were written");
+    if (interrupted_) throw interrupted_error("interrupted");
   }
 
  private:

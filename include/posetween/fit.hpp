@@ -337,6 +337,36 @@ void residuals_pairs(const point_view<T>& from, const point_view<T>& to, const m
 /// Returns: status too_few_points, size_mismatch or non_finite with the
 /// identity transform; otherwise ok or degenerate with the best fit.
 /// No allocation.
+namespace detail {
+
+/// For fit_rigid's overflow: the powers of two that bring the largest
+/// coordinate to 2^64 and the heaviest weight below 1 (each 0 if already
+/// there); false if a value is not finite or a weight negative, or if
+/// neither needs scaling (then the overflow has another cause).
+template <class T>
+bool overflow_shifts(const point_view<T>& from, const point_view<T>& to, const fit_options<T>& options, int& shift,
+                     int& weight_shift) {
+  T big = T(0), heavy = T(0);
+  for (std::size_t i = 0; i < from.count; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const T a = std::abs(from[i][c]), b = std::abs(to[i][c]);
+      if (!std::isfinite(a) || !std::isfinite(b)) return false;
+      big = std::max({big, a, b});
+    }
+  for (std::size_t i = 0; options.weights && i < from.count; ++i) {
+    if (!std::isfinite(options.weights[i]) || options.weights[i] < T(0)) return false;
+    heavy = std::max(heavy, options.weights[i]);
+  }
+  int e = 0;
+  std::frexp(big, &e);
+  shift = std::max(0, e - 64);
+  std::frexp(heavy, &e);
+  weight_shift = std::max(0, e - 1);
+  return shift > 0 || weight_shift > 0;
+}
+
+}  // namespace detail
+
 template <class T>
 fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
                         const fit_options<T>& options = {}) {
@@ -371,6 +401,29 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   for (int k = 0; k < 6; ++k) check += mo.aa[k];
   for (int k = 0; k < 9; ++k) check += mo.ab[k];
   if (mo.bad_weight || !std::isfinite(check) || !detail::finite(oa) || !detail::finite(ob)) {
+    // Finite coordinates so large (beyond 1e154 in double) or weights so
+    // heavy that their moments overflow: fit them scaled by a power of two,
+    // which is exact, and scale the answer back.
+    int shift = 0, weight_shift = 0;
+    if (!mo.bad_weight && detail::overflow_shifts(from, to, options, shift, weight_shift)) {
+      std::vector<vec3<T>> a(n), b(n);
+      std::vector<T> wt;
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) {
+          a[i][c] = std::ldexp(from[i][c], -shift);
+          b[i][c] = std::ldexp(to[i][c], -shift);
+        }
+      fit_options<T> scaled = options;
+      if (options.weights) {
+        for (std::size_t i = 0; i < n; ++i) wt.push_back(std::ldexp(options.weights[i], -weight_shift));
+        scaled.weights = wt.data();
+      }
+      fit_result<T> r = fit_rigid(view(a), view(b), scaled);
+      for (int c = 0; c < 3; ++c) r.transform.translation[c] = std::ldexp(r.transform.translation[c], shift);
+      r.rms = std::ldexp(r.rms, shift);
+      r.max_error = std::ldexp(r.max_error, shift);
+      return r;
+    }
     out.status = fit_status::non_finite;
     return out;
   }

@@ -75,8 +75,11 @@ template <class T> struct path_options {
   /// angle: 1 adds a full turn, -1 goes the long way round (2 pi - theta the
   /// other way).
   std::vector<int> turns;
-  /// Newton iterations allowed for a smooth path's key rates.
-  int max_iterations = 50;
+  /// Newton iterations allowed for a smooth path's key rates. Random keys
+  /// take about 5; the fuzzer found natural ends with keys half a turn
+  /// apart at times 1000 to 1 that take 158 (an iteration costs a few
+  /// microseconds per key).
+  int max_iterations = 1000;
 };
 
 template <class T> class pose_path;

@@ -5,7 +5,7 @@ find_program(POSETWEEN_NODE node)
 if(NOT POSETWEEN_NODE)
   message(FATAL_ERROR "posetween: the CLI tests need Node.js for the glTF validator (scripts/install-deps.sh)")
 endif()
-foreach(group frames gltf report_and_usage bad_input keys scenes matching)
+foreach(group frames gltf report_and_usage bad_input hostile keys scenes matching)
   add_test(NAME cli.${group}
            COMMAND ${POSETWEEN_TEST_PYTHON} -W ignore::ResourceWarning -m unittest -v test_cli.${group}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

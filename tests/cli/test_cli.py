@@ -7,6 +7,7 @@ import json
 import os
 import resource
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -548,8 +549,9 @@ class bad_input(cli_case):
         self.assertIn("barely determined", err)
 
     def test_interrupt_leaves_nothing(self):
-        # Ctrl-C while frames are being written: exit 1, every temporary file
-        # and the created directory removed. The signal is sent once the first
+        # SIGINT or SIGTERM while frames are being written: exit 130 or 143
+        # (128 + the signal) within a second, every temporary file and the
+        # created directory removed. The signal is sent once the first
         # temporary frame exists, long before 2000 frames of 20k vertices end.
         import signal
         import time
@@ -557,18 +559,21 @@ class bad_input(cli_case):
         mf.write_obj(self.start, v, faces, uv=uv)
         mf.write_obj(self.end, ROT.apply(v) + TRANS, faces, uv=uv)
         before = self.files_under()
-        out_dir = self.path("intr")
-        p = subprocess.Popen([CLI, self.start, self.end, "-n", "2000", "-o", os.path.join(out_dir, "f%04d.obj"),
-                              "--threads", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        deadline = time.time() + 60
-        while time.time() < deadline and not (os.path.isdir(out_dir) and os.listdir(out_dir)):
-            time.sleep(0.005)
-        p.send_signal(signal.SIGINT)
-        _, err = p.communicate(timeout=120)
-        self.assertEqual(p.returncode, 1, err)
-        self.assertIn("interrupted", err)
-        self.assertFalse(os.path.exists(out_dir))
-        self.assertEqual(self.files_under(), before)
+        for sig, code, name in ((signal.SIGINT, 130, "SIGINT"), (signal.SIGTERM, 143, "SIGTERM")):
+            out_dir = self.path("intr")
+            p = subprocess.Popen([CLI, self.start, self.end, "-n", "2000", "-o", os.path.join(out_dir, "f%04d.obj"),
+                                  "--threads", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            deadline = time.time() + 60
+            while time.time() < deadline and not (os.path.isdir(out_dir) and os.listdir(out_dir)):
+                time.sleep(0.005)
+            sent = time.time()
+            p.send_signal(sig)
+            _, err = p.communicate(timeout=120)
+            self.assertLess(time.time() - sent, 1.0)
+            self.assertEqual(p.returncode, code, err)
+            self.assertIn("interrupted by " + name, err)
+            self.assertFalse(os.path.exists(out_dir))
+            self.assertEqual(self.files_under(), before)
 
     def test_write_failures_leave_nothing(self):
         # A file where a directory should be.
@@ -589,6 +594,176 @@ class bad_input(cli_case):
 
 ROT2 = Rotation.from_rotvec([0.9, 0.4, -1.1])
 TRANS2 = np.array([-1.0, 3.0, 2.0])
+
+
+
+class hostile(cli_case):
+    """Inputs no one should send, which someone will (issue 11): each is read
+    or refused with exit 1 and one line naming the file, in bounded time."""
+
+    def refused(self, path, *says, timeout=30):
+        before = self.files_under()
+        p = subprocess.run([CLI, path, self.end, "-n", "3", "-o", self.path("out", "f%d.obj")],
+                           capture_output=True, text=True, timeout=timeout)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(len(p.stderr.strip().splitlines()), 1, "one clear line: " + p.stderr)
+        self.assertIn(path, p.stderr)
+        for s in says:
+            self.assertIn(s, p.stderr)
+        self.assertEqual(self.files_under(), before)
+        return p.stderr
+
+    def tris(self):
+        return [[f[0], f[i], f[i + 1]] for f in self.faces for i in range(1, len(f) - 1)]
+
+    def gltf_doc(self):
+        mf.write_gltf(self.path("base.gltf"), self.v, self.tris())
+        with open(self.path("base.gltf")) as f:
+            return json.load(f)
+
+    def write_doc(self, name, doc):
+        with open(self.path(name), "w") as f:
+            json.dump(doc, f)
+        return self.path(name)
+
+    def test_not_regular_files(self):
+        os.mkfifo(self.path("fifo.obj"))  # opening it would block until a writer comes
+        self.refused(self.path("fifo.obj"), "FIFO", timeout=10)
+        for dev in ("/dev/zero", "/dev/urandom"):
+            link = self.path(os.path.basename(dev) + ".stl")
+            os.symlink(dev, link)
+            self.refused(link, "is a device", timeout=10)
+
+    def test_ply_element_without_properties(self):
+        # Found by the fuzzer (fuzz/regressions/read_ply): an element with no
+        # properties takes no bytes however large its count; skipping it
+        # looped 4e9 times, for seconds. Now read at once.
+        body = b"".join(struct.pack("<fff", *p) for p in self.v)
+        head = ("ply\nformat binary_little_endian 1.0\nelement junk 4000000000\nelement vertex %d\n"
+                "property float x\nproperty float y\nproperty float z\nend_header\n" % len(self.v)).encode()
+        with open(self.path("junk.ply"), "wb") as f:
+            f.write(head + body)
+        mf.write_obj(self.path("still.obj"), self.v.astype(np.float32).astype(float), [])
+        p = subprocess.run([CLI, self.path("junk.ply"), self.path("still.obj"), "-n", "2", "-o", self.path("j", "f%d.obj"),
+                            "--json"], capture_output=True, text=True, timeout=10)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertLess(json.loads(p.stdout)["rms"], 1e-12)
+
+    def test_file_growing_while_read(self):
+        # A writer appends vertices as fast as it can while tween_cli reads:
+        # the file is read once, to the size it had, so the run ends (read
+        # or refused) within the timeout.
+        import threading
+        grow = self.path("grow.obj")
+        shutil.copy(self.start, grow)
+        stop = threading.Event()
+
+        def append():
+            with open(grow, "a") as f:
+                while not stop.is_set():
+                    f.write("v 1 2 3\n" * 1000)
+                    f.flush()
+        t = threading.Thread(target=append)
+        t.start()
+        try:
+            p = subprocess.run([CLI, grow, self.end, "-n", "3", "-o", self.path("g", "f%d.obj")],
+                               capture_output=True, text=True, timeout=60)
+        finally:
+            stop.set()
+            t.join()
+        self.assertIn(p.returncode, (0, 1), p.stderr)
+        if p.returncode == 1:
+            self.assertIn("grow.obj", p.stderr)
+
+    def test_interrupt_while_reading(self):
+        # SIGTERM during the reading of a large file (no output planned yet):
+        # exit 143 within a second, nothing written.
+        import signal
+        import time
+        rng = np.random.default_rng(3)
+        big = self.path("big.obj")
+        with open(big, "w") as f:
+            f.write("".join("v %.6f %.6f %.6f\n" % tuple(p) for p in rng.random((400000, 3))) * 8)
+        shutil.copy(big, self.path("big2.obj"))
+        before = self.files_under()
+        p = subprocess.Popen([CLI, big, self.path("big2.obj"), "-n", "3", "-o", self.path("r", "f%d.obj")],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(0.15)
+        sent = time.time()
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        self.assertLess(time.time() - sent, 1.0)
+        self.assertEqual(p.returncode, 143, err)
+        self.assertIn("interrupted by SIGTERM", err)
+        self.assertNotIn("rotation", err, "the signal should have come while reading")
+        self.assertEqual(self.files_under(), before)
+
+    def test_deeply_nested_json(self):
+        # tinygltf converts `extras` recursively: 100,000 levels overflowed its stack.
+        doc = self.gltf_doc()
+        text = json.dumps(doc)
+        deep = text[:-1] + ', "extras": ' + "[" * 100000 + "]" * 100000 + "}"
+        with open(self.path("deep.gltf"), "w") as f:
+            f.write(deep)
+        self.refused(self.path("deep.gltf"), "nests deeper than 64 levels")
+        # the same inside a GLB's JSON chunk
+        body = deep.encode()
+        body += b" " * (-len(body) % 4)
+        glb = struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(body)) + struct.pack("<II", len(body), 0x4E4F534A) + body
+        with open(self.path("deep.glb"), "wb") as f:
+            f.write(glb)
+        self.refused(self.path("deep.glb"), "nests deeper")
+
+    def test_node_chains_cycles_and_shared_children(self):
+        doc = self.gltf_doc()
+        # A chain of 100,000 nodes, each moving 1e-3 along x: valid, and read.
+        n = 100000
+        doc["nodes"] = [{"children": [i + 1], "translation": [1e-3, 0, 0]} for i in range(n - 1)] + [{"mesh": 0}]
+        doc["scenes"] = [{"nodes": [0]}]
+        doc["scene"] = 0
+        chain = self.write_doc("chain.gltf", doc)
+        mf.write_obj(self.path("moved.obj"), self.v + [1e-3 * (n - 1), 0, 0], self.tris())
+        out, _ = self.assert_ok(chain, self.path("moved.obj"), "-n", 2, "-o", self.path("c", "f%d.obj"), "--json")
+        self.assertLess(json.loads(out)["rms"], 1e-6)
+        # A cycle, and a node with two parents (doubling at every level would
+        # be 2^40 visits).
+        doc["nodes"] = [{"children": [1]}, {"children": [0], "mesh": 0}]
+        doc["scenes"] = [{"nodes": [0]}]
+        self.refused(self.write_doc("cycle.gltf", doc), "cycle")
+        doc["nodes"] = [{"children": [i + 1, i + 1]} for i in range(40)] + [{"mesh": 0}]
+        self.refused(self.write_doc("diamond.gltf", doc), "two parents")
+
+    def test_accessors_indices_buffers_and_uris(self):
+        doc = self.gltf_doc()
+        bad = json.loads(json.dumps(doc))
+        bad["accessors"][0]["count"] = 10 ** 9
+        self.refused(self.write_doc("past.gltf", bad), "past the end")
+        bad = json.loads(json.dumps(doc))
+        bad["accessors"][1]["componentType"] = 5126  # float indices (the fuzzer's -2.00002)
+        bad["accessors"][1]["count"] = len(self.tris()) * 3 // 2
+        self.refused(self.write_doc("float_indices.gltf", bad), "unsigned integers")
+        bad = json.loads(json.dumps(doc))
+        bad["buffers"][0]["uri"] = "data:application/octet-stream;base64,%%%%not base64!!"
+        self.refused(self.write_doc("garbage_uri.gltf", bad), "not a valid glTF")
+        for target in ("/dev/zero", "fifo.bin"):
+            if target == "fifo.bin":
+                os.mkfifo(self.path("fifo.bin"))
+            bad = json.loads(json.dumps(doc))
+            bad["buffers"][0]["uri"] = target
+            self.refused(self.write_doc("external.gltf", bad), "not a valid glTF", timeout=10)
+            os.unlink(self.path("external.gltf"))
+
+    def test_instancing_bomb(self):
+        # 30,000 nodes sharing one mesh: 30,000 copies of its vertices from a
+        # file of a few megabytes; refused before they are made.
+        v, uv, faces = torus(100, 50)
+        mf.write_gltf(self.path("one.gltf"), v, faces)
+        with open(self.path("one.gltf")) as f:
+            doc = json.load(f)
+        doc["nodes"] = [{"mesh": 0} for _ in range(30000)]
+        doc["scenes"] = [{"nodes": list(range(30000))}]
+        doc["scene"] = 0
+        self.refused(self.write_doc("bomb.gltf", doc), "instance more than")
 
 
 def frame_rotations(paths, v):

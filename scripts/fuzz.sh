@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang-14, ASan + UBSan, OpenMesh's Core
+# compiled from Debian's source) and runs them:
+#   scripts/fuzz.sh [--seconds S] [--jobs J] [--replay-only] [TARGET...]
+# First every input of fuzz/regressions/TARGET is replayed (seconds), then
+# each target fuzzes for S seconds (default 30), J at a time (default: the
+# number of cores), from fuzz/corpus/TARGET plus what earlier runs found
+# (build/fuzz/work/TARGET). A crash, hang (over 10 s per input), leak, OOM
+# (over 2 GiB) or sanitizer report fails the script, which prints the
+# reproducer's path; add the reproducer to fuzz/regressions/TARGET once the
+# bug is fixed. Each run's log is build/fuzz/logs/TARGET.log.
+# Assumes scripts/install-deps.sh --fuzz has run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$PWD"
+
+seconds=30
+jobs="$(nproc)"
+replay_only=0
+targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seconds) seconds="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --replay-only) replay_only=1; shift ;;
+    -*) echo "fuzz.sh: unknown option '$1'" >&2; exit 2 ;;
+    *) targets+=("$1"); shift ;;
+  esac
+done
+all_targets=(read_obj read_off read_ply read_stl read_gltf read_glb fit slerp path)
+[ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
+
+build="$root/build/fuzz"
+mkdir -p "$build/src" "$build/logs" "$build/artifacts" "$build/work"
+
+# OpenMesh's source, the version Debian ships (deb-src, see install-deps.sh).
+openmesh_src="$(ls -d "$build"/src/openmesh-*/ 2>/dev/null | head -n1 || true)"
+if [ -z "$openmesh_src" ]; then
+  (cd "$build/src" && apt-get source -qq openmesh >/dev/null 2>&1) || {
+    echo "fuzz.sh: 'apt-get source openmesh' failed: run scripts/install-deps.sh --fuzz (it enables Debian's source packages)" >&2
+    exit 1
+  }
+  openmesh_src="$(ls -d "$build"/src/openmesh-*/ | head -n1)"
+fi
+
+flags="-g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+      -DPOSETWEEN_BUILD_FUZZERS=ON -DPOSETWEEN_OPENMESH_SOURCE="$openmesh_src" \
+      -DPOSETWEEN_BUILD_TESTS=OFF -DPOSETWEEN_BUILD_EXAMPLES=OFF -DPOSETWEEN_INSTALL=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") >/dev/null
+
+dict_of() {
+  case "$1" in
+    read_gltf|read_glb) echo "$root/fuzz/dict/gltf.dict" ;;
+    read_*) echo "$root/fuzz/dict/${1#read_}.dict" ;;
+    *) echo "" ;;
+  esac
+}
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0:abort_on_error=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+
+# 1. Replay every regression input.
+status=0
+for t in "${targets[@]}"; do
+  reg="$root/fuzz/regressions/$t"
+  files=()
+  [ -d "$reg" ] && while IFS= read -r -d '' f; do files+=("$f"); done < <(find "$reg" -type f -print0 | sort -z)
+  if [ ${#files[@]} -eq 0 ]; then echo "fuzz.sh: $t: no regression inputs"; continue; fi
+  if "$build/fuzz/fuzz_$t" -timeout=10 -rss_limit_mb=2048 "${files[@]}" >"$build/logs/$t.replay.log" 2>&1; then
+    echo "fuzz.sh: $t: ${#files[@]} regression inputs pass"
+  else
+    echo "fuzz.sh: $t: a regression input fails; see $build/logs/$t.replay.log:" >&2
+    grep -E "^Running: |ERROR|FUZZ_CHECK|SUMMARY" "$build/logs/$t.replay.log" | tail -5 >&2
+    status=1
+  fi
+done
+[ "$replay_only" -eq 1 ] && exit "$status"
+[ "$status" -eq 0 ] || exit "$status"
+
+# 2. Fuzz each target for $seconds, $jobs at a time.
+run_one() {
+  local t="$1" dict
+  dict="$(dict_of "$t")"
+  mkdir -p "$build/work/$t" "$build/artifacts/$t"
+  local args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
+              -artifact_prefix="$build/artifacts/$t/")
+  [ -n "$dict" ] && args+=(-dict="$dict")
+  local seeds=("$build/work/$t")
+  [ -d "$root/fuzz/corpus/$t" ] && seeds+=("$root/fuzz/corpus/$t")
+  [ -d "$root/fuzz/regressions/$t" ] && seeds+=("$root/fuzz/regressions/$t")
+  if "$build/fuzz/fuzz_$t" "${args[@]}" "${seeds[@]}" >"$build/logs/$t.log" 2>&1; then
+    local execs cov
+    execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/logs/$t.log" | grep -o '[0-9]*$' || true)"
+    cov="$(grep -o 'cov: [0-9]*' "$build/logs/$t.log" | tail -n1 | grep -o '[0-9]*' || true)"
+    echo "fuzz.sh: $t: ${seconds} s, ${execs:-?} executions, coverage ${cov:-?} edges, no finding"
+  else
+    local repro
+    repro="$(grep -o "Test unit written to .*" "$build/logs/$t.log" | tail -n1 | sed 's/Test unit written to //' || true)"
+    echo "fuzz.sh: $t: FINDING; reproducer: ${repro:-see the log}; log: $build/logs/$t.log" >&2
+    grep -E "ERROR|FUZZ_CHECK|SUMMARY|runtime error" "$build/logs/$t.log" | head -5 >&2
+    return 1
+  fi
+}
+export -f run_one dict_of
+export build root seconds
+printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || status=1
+exit "$status"
