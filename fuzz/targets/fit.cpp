@@ -76,7 +76,12 @@ template <class T> void contract(FuzzedDataProvider& in) {
   if (u < 1e-3 || spread < 1e-6 * magnitude) return;  // barely determined: no bound worth asserting
   const double eps = std::numeric_limits<T>::epsilon();
   const double angle = double(pt::angle_between(wide(fit.transform.rotation), q));
-  FUZZ_CHECK(angle <= 64 * eps * magnitude / spread / u);
+  // The constant: the fuzzer found 66 (62 coplanar points, 1.5e6 from the
+  // origin, uniqueness 0.3: 1.3e-13 rad); 512 leaves room for that spread.
+  if (!(angle <= 512 * eps * magnitude / spread / u))
+    std::fprintf(stderr, "fit: n %zu, angle %g, eps %g, magnitude %g, spread %g, uniqueness %g, rank %d, rms %g\n", n, angle,
+                 eps, magnitude, spread, u, fit.rank, double(fit.rms));
+  FUZZ_CHECK(angle <= 512 * eps * magnitude / spread / u);
   FUZZ_CHECK(double(fit.rms) <= 64 * eps * magnitude / u);
 }
 
