@@ -94,6 +94,9 @@ void encode_ply(std::string& s, const mesh& topo, const std::vector<vec3d>& pos,
       !topo.face_sizes.empty() && *std::max_element(topo.face_sizes.begin(), topo.face_sizes.end()) > 255;
   s += wide_counts ? "property list uint int vertex_indices\nend_header\n"
                    : "property list uchar int vertex_indices\nend_header\n";
+  // The exact size: appending would grow the string to twice what it needs.
+  s.reserve(s.size() + pos.size() * 4 * (3 + (vn ? 3 : 0) + (vt ? 2 : 0)) +
+            topo.face_sizes.size() * (wide_counts ? 4 : 1) + topo.face_indices.size() * 4);
   for (std::size_t i = 0; i < pos.size(); ++i) {
     put_bytes(s, float(pos[i].x)); put_bytes(s, float(pos[i].y)); put_bytes(s, float(pos[i].z));
     if (vn) { put_bytes(s, float(nrm[i].x)); put_bytes(s, float(nrm[i].y)); put_bytes(s, float(nrm[i].z)); }

@@ -217,6 +217,7 @@ void read_faces(const std::string& path, const element& e, body_reader& in, mesh
       list = int(i);
   if (list < 0) fail(path, "its face element has no 'vertex_indices' list");
   m.face_sizes.reserve(std::size_t(e.count));
+  m.face_indices.reserve(3 * std::size_t(e.count));  // triangles, mostly; the header check bounds the count
   for (std::uint64_t f = 0; f < e.count; ++f)
     for (std::size_t k = 0; k < e.properties.size(); ++k) {
       const property& p = e.properties[k];

@@ -230,10 +230,17 @@ struct poses {
 /// read one after the other). Errors come out in input order.
 std::vector<std::future<scene>> read_all(const std::vector<std::string>& paths) {
   bool together = paths.size() > 1;
+  std::uintmax_t bytes = 0;
   for (const auto& p : paths) {
     const auto f = format_of(p);
     together = together && f && (*f == mesh_format::ply || *f == mesh_format::obj || is_gltf(*f));
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(p, ec);
+    bytes += ec ? 0 : size;
   }
+  // A reader holds its file's bytes and the mesh it makes: past 256 MB of
+  // input, one at a time, so that the peak is one file's reading, not all.
+  together = together && bytes <= (std::uintmax_t(256) << 20);
   std::vector<std::future<scene>> out;
   for (const auto& p : paths)
     out.push_back(std::async(together ? std::launch::async : std::launch::deferred, [p] { return read_scene(p); }));
