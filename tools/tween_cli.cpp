@@ -61,7 +61,7 @@ struct settings {
   std::string turns;
   std::string parts = "auto";
   std::string match_parts = "auto";
-  std::string match = "index";
+  std::string match = "auto";
   std::string symmetry = "error";
 };
 
@@ -513,8 +513,8 @@ void add_options(CLI::App& app, settings& s) {
                                                  "order), name, order, nearest (least travel among same shapes)")
       ->check(CLI::IsMember({"auto", "name", "order", "nearest"}))
       ->capture_default_str();
-  app.add_option("--match", s.match, "vertex correspondence: index (same order), geometry (found from the\n"
-                                     "shapes, same vertex set), auto (index if it fits, else geometry)")
+  app.add_option("--match", s.match, "vertex correspondence: auto (index if it fits, else geometry), index\n"
+                                     "(same order), geometry (found from the shapes, same vertex set)")
       ->check(CLI::IsMember({"index", "geometry", "auto"}))
       ->capture_default_str();
   app.add_option("--symmetry", s.symmetry, "a symmetric shape under --match geometry: error (default) or\n"

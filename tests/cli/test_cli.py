@@ -1340,16 +1340,22 @@ class matching(cli_case):
         faces = [[int(inverse[i]) for i in f] for f in self.faces]  # the faces renumbered with the vertices
         mf.write_obj(self.path("perm.obj"), moved[perm], faces)
         self.assert_ok(self.start, self.end, "-n", 5, "-o", self.path("ref", "f%d.obj"), "--precision", 17)
-        for how in ("geometry", "auto"):
-            _, err = self.assert_ok(self.start, self.path("perm.obj"), "-n", 5, "-o", self.path(how, "f%d.obj"),
-                                    "--precision", 17, "--match", how)
-            if how == "auto":
+        for how in ("geometry", "auto", None):  # None: the default, auto
+            args = ["--match", how] if how else []
+            name = how or "default"
+            _, err = self.assert_ok(self.start, self.path("perm.obj"), "-n", 5, "-o", self.path(name, "f%d.obj"),
+                                    "--precision", 17, *args)
+            if how != "geometry":
                 self.assertIn("vertices matched by geometry", err)
             for k in range(5):  # START's order and faces, the same frames as the unpermuted run
-                self.assertEqual(open(self.path(how, "f%d.obj" % k)).read(), open(self.path("ref", "f%d.obj" % k)).read())
-        # By index (the default) the renumbered faces do not match.
+                self.assertEqual(open(self.path(name, "f%d.obj" % k)).read(), open(self.path("ref", "f%d.obj" % k)).read())
+        # By index the renumbered faces do not match.
         self.assert_fails(1, self.start, self.path("perm.obj"), "-n", 5, "-o", self.path("x", "f%d.obj"),
-                          says=["faces differ"])
+                          "--match", "index", says=["faces differ"])
+        # Files in the same order: auto is index, byte for byte.
+        self.assert_ok(self.start, self.end, "-n", 5, "-o", self.path("idx", "f%d.obj"), "--precision", 17, "--match", "index")
+        for k in range(5):
+            self.assertEqual(open(self.path("idx", "f%d.obj" % k)).read(), open(self.path("ref", "f%d.obj" % k)).read())
 
     def test_symmetric_shapes_are_counted_not_guessed(self):
         cube_s, cube_e = os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj")
@@ -1371,6 +1377,30 @@ class matching(cli_case):
         # The test torus: (x, y, z) -> (x, -y, -z) maps its vertex grid onto itself.
         self.assert_fails(1, self.start, self.end, "-n", 3, "-o", self.path("t", "f%d.obj"), "--match", "geometry",
                           says=["2 rigid motions"])
+
+    def test_symmetry_groups_of_known_order(self):
+        # The proper symmetry groups: regular tetrahedron 12 (A4), n-sided
+        # prism 2n (D_n), n-sided pyramid n (C_n); each vertex set moved by a
+        # rotation and translation, its order shuffled.
+        rng = np.random.default_rng(11)
+
+        def ngon(n, z, r=1.0):
+            a = 2 * np.pi * np.arange(n) / n
+            return np.stack([r * np.cos(a), r * np.sin(a), np.full(n, z)], 1)
+        shapes = {"tetrahedron": (np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], float), 12)}
+        for n in (5, 6, 7):
+            shapes["prism%d" % n] = (np.concatenate([ngon(n, -0.7), ngon(n, 0.7)]), 2 * n)
+            shapes["pyramid%d" % n] = (np.concatenate([ngon(n, 0.0), [[0, 0, 1.3]]]), n)
+        for name, (v, order) in shapes.items():
+            faces = [[0, 1, 2]]
+            moved = ROT.apply(v) + TRANS
+            perm = rng.permutation(len(v))
+            inverse = np.argsort(perm)
+            mf.write_obj(self.path(name + "0.obj"), v, faces)
+            mf.write_obj(self.path(name + "1.obj"), moved[perm], [[int(inverse[i]) for i in f] for f in faces])
+            self.assert_fails(1, self.path(name + "0.obj"), self.path(name + "1.obj"), "-n", 3, "-o",
+                              self.path(name, "f%d.obj"), "--match", "geometry",
+                              says=["is symmetric: %d rigid motions" % order])
 
     def test_mirrored_scaled_and_unrelated_shapes_say_so(self):
         mirrored = self.v * [-1, 1, 1]
