@@ -134,8 +134,8 @@ std::vector<std::size_t> by_travel(const scene_parts& a, const scene_parts& b, d
 
 }  // namespace
 
-matched_pose match_start(const scene& start, const std::string& start_path) {
-  return {start_path, start.geometry.positions, start.geometry.normals};
+matched_pose match_start(const scene& /*start*/, const std::string& start_path) {
+  return {start_path, {}, {}};  // the plan uses START's own vertices (no copy of a large mesh)
 }
 
 matched_pose match_by_index(const scene& start, const std::string& start_path, scene&& pose,

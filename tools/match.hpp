@@ -21,13 +21,14 @@ namespace tween {
 /// A pose's geometry in START's vertex order.
 struct matched_pose {
   std::string path;
-  std::vector<vec3d> positions;
-  std::vector<vec3d> normals;  // empty, or one per vertex
+  std::vector<vec3d> positions;  // empty for START itself (match_start)
+  std::vector<vec3d> normals;    // empty, or one per vertex
 };
 
 enum class part_matching { automatic, name, order, nearest };
 
-/// START itself as the first key.
+/// START itself as the first key: its path, with no copy of its vertices
+/// (empty positions and normals stand for START's own, in the motion plan).
 matched_pose match_start(const scene& start, const std::string& start_path);
 
 /// `pose` matched to `start` by vertex index, as a whole.

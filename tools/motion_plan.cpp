@@ -9,12 +9,26 @@
 namespace tween {
 namespace {
 
-std::vector<vec3d> gather(const std::vector<vec3d>& all, const std::vector<std::uint32_t>& index) {
-  std::vector<vec3d> out;
-  out.reserve(index.size());
-  for (const std::uint32_t i : index) out.push_back(all[i]);
-  return out;
-}
+/// all[index[i]] for every i; no copy when index is 0, 1, ..., all.size() - 1
+/// (a whole mesh: ten million vertices are 240 MB).
+class gather {
+ public:
+  gather(const std::vector<vec3d>& all, const std::vector<std::uint32_t>& index) : all_(all) {
+    bool identity = index.size() == all.size();
+    for (std::size_t i = 0; identity && i < index.size(); ++i) identity = index[i] == i;
+    if (identity) return;
+    copy_.reserve(index.size());
+    for (const std::uint32_t i : index) copy_.push_back(all[i]);
+    copied_ = true;
+  }
+  operator const std::vector<vec3d>&() const { return copied_ ? copy_ : all_; }
+  bool operator==(const std::vector<vec3d>& o) const { return static_cast<const std::vector<vec3d>&>(*this) == o; }
+
+ private:
+  const std::vector<vec3d>& all_;
+  std::vector<vec3d> copy_;
+  bool copied_ = false;
+};
 
 vec3d centroid(const std::vector<vec3d>& p) {
   vec3d sum(0);
@@ -71,12 +85,14 @@ void motion_plan::fit_parts(std::vector<std::string>& warnings) {
   part_fits_.assign(parts_.size(), std::vector<posetween::fit_result<double>>(keys_.size()));
   const std::string& start_path = keys_[0].path;
   for (std::size_t p = 0; p < parts_.size(); ++p) {
-    const std::vector<vec3d> from = gather(start_.positions, parts_[p].vertices);
+    const gather from_all(start_.positions, parts_[p].vertices);
+    const std::vector<vec3d>& from = from_all;
     auto& fits = part_fits_[p];
     fits[0].status = posetween::fit_status::ok;
     fits[0].rms = fits[0].max_error = 0;
     for (std::size_t j = 1; j < keys_.size(); ++j) {
-      const std::vector<vec3d> to = gather(keys_[j].positions, parts_[p].vertices);
+      const gather to_all(key_positions(j), parts_[p].vertices);
+      const std::vector<vec3d>& to = to_all;
       fits[j] = posetween::fit_rigid(from, to);
       const auto& fit = fits[j];
       const std::string who = parts_.size() > 1 ? "part '" + parts_[p].name + "' of " : std::string();
@@ -97,12 +113,19 @@ void motion_plan::fit_parts(std::vector<std::string>& warnings) {
 
 void motion_plan::group_parts() {
   body_of_.assign(parts_.size(), 0);
+  if (parts_.size() == 1) {  // one body: nothing to compare
+    bodies_.emplace_back();
+    bodies_[0].parts = {0};
+    bodies_[0].vertices = parts_[0].vertices;
+    bodies_[0].name = parts_[0].name;
+    return;
+  }
   // Every part's vertices at every key (0: START), and their centroids.
   std::vector<std::vector<std::vector<vec3d>>> at(keys_.size(), std::vector<std::vector<vec3d>>(parts_.size()));
   std::vector<std::vector<vec3d>> mean(keys_.size(), std::vector<vec3d>(parts_.size()));
   for (std::size_t j = 0; j < keys_.size(); ++j)
     for (std::size_t p = 0; p < parts_.size(); ++p) {
-      at[j][p] = gather(keys_[j].positions, parts_[p].vertices);
+      at[j][p] = gather(key_positions(j), parts_[p].vertices);
       mean[j][p] = centroid(at[j][p]);
     }
   // Does r's motion carry p through every key within the tolerance? The
@@ -155,39 +178,41 @@ posetween::path_options<double> motion_plan::path_options(const plan_settings& s
   return o;
 }
 
-/// d = X^-1(key) - START for every key of body b, computed about the pivot
-/// as R^T (key - X(c)) - (p - c); and whether the body stays still.
+/// The residual d = X^-1(key) - START of every key of body b, computed
+/// about the pivot as R^T (key - X(c)) - (p - c): its terms (stored) and its
+/// largest size; and whether the body stays still.
 void motion_plan::residuals(body& b, const std::vector<vec3d>& from) {
-  b.keys[0].residual.assign(from.size(), vec3d(0));
   b.still = true;
   for (std::size_t j = 1; j < keys_.size(); ++j) {
     key_fit& k = b.keys[j];
-    const std::vector<vec3d> to = gather(keys_[j].positions, b.vertices);
+    const gather to_all(key_positions(j), b.vertices);
+    const std::vector<vec3d>& to = to_all;
     b.still = b.still && from == to;
-    const posetween::mat3<double> rt = glm::transpose(k.fit.transform.rotation.matrix());
-    const vec3d xc = k.fit.transform.apply(b.pivot);
-    k.residual.resize(from.size());
-    for (std::size_t i = 0; i < from.size(); ++i) {
-      k.residual[i] = rt * (to[i] - xc) - b.local[i];
-      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(k.residual[i]));
-    }
+    k.rt = glm::transpose(k.fit.transform.rotation.matrix());
+    k.xc = k.fit.transform.apply(b.pivot);
+    for (std::size_t i = 0; i < from.size(); ++i)
+      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(residual(k, j, b.vertices[i], from[i] - b.pivot)));
   }
 }
 
 void motion_plan::make_body(body& b, const plan_settings& settings) {
-  const std::vector<vec3d> from = gather(start_.positions, b.vertices);
+  const gather from_all(start_.positions, b.vertices);
+  const std::vector<vec3d>& from = from_all;
   b.pivot = settings.pivot ? *settings.pivot : centroid(from);
-  b.local.resize(from.size());
-  for (std::size_t i = 0; i < from.size(); ++i) b.local[i] = from[i] - b.pivot;
   b.keys.resize(keys_.size());
   b.keys[0].fit = part_fits_[b.parts[0]][0];
   b.keys[0].fit.transform = rigidd::identity();
   for (std::size_t j = 1; j < keys_.size(); ++j) {
     key_fit& k = b.keys[j];
-    const std::vector<vec3d> to = gather(keys_[j].positions, b.vertices);
     const bool one_part = b.parts.size() == 1;
-    k.fit = one_part ? part_fits_[b.parts[0]][j] : posetween::fit_rigid(from, to);
-    if (!one_part && from == to) {
+    if (one_part) {
+      k.fit = part_fits_[b.parts[0]][j];
+      continue;
+    }
+    const gather to_all(key_positions(j), b.vertices);
+    const std::vector<vec3d>& to = to_all;
+    k.fit = posetween::fit_rigid(from, to);
+    if (from == to) {
       k.fit.transform = rigidd::identity();
       k.fit.rms = k.fit.max_error = 0;
     }
@@ -233,10 +258,9 @@ bool motion_plan::follow_hierarchy(const plan_settings& settings) {
     b.name = parts_[p].name;
     b.parts = {p};
     b.vertices = parts_[p].vertices;
-    const std::vector<vec3d> from = gather(start_.positions, b.vertices);
+    const gather from_all(start_.positions, b.vertices);
+    const std::vector<vec3d>& from = from_all;
     b.pivot = centroid(from);
-    b.local.resize(from.size());
-    for (std::size_t i = 0; i < from.size(); ++i) b.local[i] = from[i] - b.pivot;
     b.keys.resize(keys_.size());
     b.keys[0].fit = part_fits_[p][0];
     b.keys[0].fit.transform = rigidd::identity();
@@ -244,7 +268,7 @@ bool motion_plan::follow_hierarchy(const plan_settings& settings) {
       key_fit& k = b.keys[j];
       k.fit = part_fits_[p][j];
       k.fit.transform = tracks.key_motion(std::size_t(parts_[p].node), j);
-      k.fit.rms = rms_under(k.fit.transform, from, gather(keys_[j].positions, b.vertices));
+      k.fit.rms = rms_under(k.fit.transform, from, gather(key_positions(j), b.vertices));
       if (k.fit.rms > tolerance_) return false;  // the mesh itself changed: fit the world motions instead
     }
     residuals(b, from);
@@ -301,13 +325,22 @@ void motion_plan::body_frame(const body& b, const place& p, long k, std::vector<
   const rigidd x = tracks_ ? pose(std::size_t(&b - bodies_.data()), k) : b.path.at(double(k));
   const posetween::mat3<double> r = x.rotation.matrix();
   const vec3d center = x.apply(b.pivot);
-  const std::vector<vec3d>& d0 = b.keys[p.segment].residual;
-  const std::vector<vec3d>& d1 = b.keys[p.segment + 1].residual;
+  const std::size_t s = p.segment;
+  const key_fit& k0 = b.keys[s];
+  const key_fit& k1 = b.keys[s + 1];
   const double e = p.e;
-  if (p.segment == 0) {  // d0 = 0
-    for (std::size_t i = 0; i < n; ++i) pos[b.vertices[i]] = r * (b.local[i] + d1[i] * e) + center;
+  if (s == 0) {  // d0 = 0
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t v = b.vertices[i];
+      const vec3d local = start_.positions[v] - b.pivot;
+      pos[v] = r * (local + residual(k1, s + 1, v, local) * e) + center;
+    }
   } else {
-    for (std::size_t i = 0; i < n; ++i) pos[b.vertices[i]] = r * (b.local[i] + (d0[i] * (1 - e) + d1[i] * e)) + center;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t v = b.vertices[i];
+      const vec3d local = start_.positions[v] - b.pivot;
+      pos[v] = r * (local + (residual(k0, s, v, local) * (1 - e) + residual(k1, s + 1, v, local) * e)) + center;
+    }
   }
   for (std::size_t i = 0; i < n; ++i)
     if (b.vertices[i] < nrm.size()) nrm[b.vertices[i]] = r * start_.normals[b.vertices[i]];
@@ -317,9 +350,11 @@ void motion_plan::frame(long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm
   const place p = locate(k);
   if (p.key) {
     const plan_key& key = keys_[*p.key];
-    pos = key.positions;
+    pos = key_positions(*p.key);
     if (!start_.normals.empty()) {
-      if (key.normals.size() == start_.normals.size()) {
+      if (*p.key == 0 && key.positions.empty()) {
+        nrm = start_.normals;
+      } else if (key.normals.size() == start_.normals.size()) {
         nrm = key.normals;
       } else {
         nrm.resize(start_.normals.size());
@@ -342,9 +377,22 @@ std::vector<std::vector<vec3d>> motion_plan::morph_targets(std::size_t b) const 
   for (const auto& k : bd.keys) largest = std::max(largest, k.largest_residual);
   // A residual below float resolution needs no morph target.
   if (!(largest > 1e-7 * diagonal_)) return {};
-  std::vector<std::vector<vec3d>> targets;
-  for (std::size_t j = 1; j < bd.keys.size(); ++j) targets.push_back(bd.keys[j].residual);
+  const std::vector<vec3d> local = local_positions(b);
+  std::vector<std::vector<vec3d>> targets(bd.keys.size() - 1, std::vector<vec3d>(local.size()));
+  for (std::size_t j = 1; j < bd.keys.size(); ++j)
+    for (std::size_t i = 0; i < local.size(); ++i) targets[j - 1][i] = residual(bd.keys[j], j, bd.vertices[i], local[i]);
   return targets;
+}
+
+std::vector<vec3d> motion_plan::local_positions(std::size_t b) const {
+  const body& bd = bodies_[b];
+  std::vector<vec3d> local(bd.vertices.size());
+  for (std::size_t i = 0; i < local.size(); ++i) local[i] = start_.positions[bd.vertices[i]] - bd.pivot;
+  return local;
+}
+
+const std::vector<vec3d>& motion_plan::key_positions(std::size_t j) const {
+  return j == 0 && keys_[0].positions.empty() ? start_.positions : keys_[j].positions;
 }
 
 void motion_plan::morph_weights(long k, std::vector<double>& weights) const {

@@ -52,13 +52,17 @@ struct plan_settings {
 struct plan_key {
   std::string path;
   long frame = 0;
-  std::vector<vec3d> positions, normals;  // in START's vertex order
+  std::vector<vec3d> positions, normals;  // in START's vertex order; key 0's may be empty: START's own
 };
 
-/// A fit of one part or body at one key, and the residual it leaves.
+/// A fit of one part or body at one key, and the residual it leaves: at
+/// vertex v, d = X^-1(key) - START = rt (key[v] - xc) - (START[v] - pivot),
+/// computed where it is needed rather than stored (it would be one more
+/// copy of the mesh per key).
 struct key_fit {
   posetween::fit_result<double> fit;  // START -> this key
-  std::vector<vec3d> residual;        // d = X^-1(key) - START, in START's frame, per vertex of the body
+  posetween::mat3<double> rt{1.0};    // the fit's rotation, transposed
+  vec3d xc{0};                        // the fit's image of the body's pivot
   double largest_residual = 0;
 };
 
@@ -68,7 +72,6 @@ struct body {
   std::vector<std::size_t> parts;          // indices into the plan's parts
   std::vector<std::uint32_t> vertices;     // into START's geometry, ascending
   vec3d pivot{0};
-  std::vector<vec3d> local;                // START vertex - pivot
   std::vector<key_fit> keys;               // one per key; key 0 is the identity
   bool still = false;                      // every key equals START
   posetween::pose_path<double> path;
@@ -104,6 +107,9 @@ class motion_plan {
   /// Positions and normals of every vertex at frame k.
   void frame(long k, std::vector<vec3d>& positions, std::vector<vec3d>& normals) const;
 
+  /// Body b's START vertices about its pivot (START vertex - pivot).
+  std::vector<vec3d> local_positions(std::size_t b) const;
+
   /// For glTF: the morph targets of body b (one residual per key after the
   /// first, per vertex of the body; none when every residual of the body
   /// is below float resolution) and their weights at frame k.
@@ -124,6 +130,13 @@ class motion_plan {
   posetween::path_options<double> path_options(const plan_settings& settings) const;
   bool follow_hierarchy(const plan_settings& settings);
   void residuals(body& b, const std::vector<vec3d>& from);
+  /// Key j's vertices (key 0 may come without its own copy: START's).
+  const std::vector<vec3d>& key_positions(std::size_t j) const;
+  /// The residual of key j (j > 0) at vertex v of body b, whose START
+  /// vertex about the pivot is `local`.
+  vec3d residual(const key_fit& k, std::size_t j, std::uint32_t v, const vec3d& local) const {
+    return k.rt * (key_positions(j)[v] - k.xc) - local;
+  }
   void body_frame(const body& b, const place& p, long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const;
 
   const mesh& start_;

@@ -27,7 +27,7 @@ animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t 
   const mesh own = whole ? mesh{} : submesh(start, bd.vertices, faces);
   const mesh& m = whole ? start : own;
   a.layout = make_gltf_layout(m);
-  a.local_positions = bd.local;
+  a.local_positions = plan.local_positions(b);
   a.local_normals = m.normals;
   a.displacements = plan.morph_targets(b);
   std::vector<double> weights;

@@ -27,7 +27,8 @@ TEST_CASE("match: by index keeps the pose's own vertices in order", "[stages][ma
   CHECK(m.positions[5].x == 8.0);
   CHECK(m.normals.size() == 6);
   const matched_pose s = match_start(a, "a.obj");
-  CHECK(s.positions == a.geometry.positions);
+  CHECK(s.path == "a.obj");
+  CHECK(s.positions.empty());  // START's own, without a copy
 }
 
 TEST_CASE("match: a different vertex count or different faces is refused, naming both files", "[stages][match]") {
