@@ -264,6 +264,9 @@ scene read_ply(const std::string& path, std::uint64_t size) {
   try {
     for (const element& e : h.elements) {
       if (e.name == "vertex") {
+        // Found by the fuzzer (fuzz/regressions/read_ply): a second vertex
+        // element resized the positions but not the first one's normals.
+        if (vertices) fail(path, "its header declares the vertex element twice");
         if (index_of(e, {"x"}) < 0 || index_of(e, {"y"}) < 0 || index_of(e, {"z"}) < 0)
           fail(path, "its vertex element has no x, y and z");
         read_vertices(e, in, out.geometry);

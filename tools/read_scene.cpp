@@ -88,6 +88,13 @@ void validate(const std::string& path, mesh_format format, scene& s) {
       fail(path, "vertex " + std::to_string(i) + " has a non-finite coordinate");
   for (const std::uint32_t i : m.face_indices)
     if (i >= m.positions.size()) fail(path, "a face refers to vertex " + std::to_string(i) + ", past the last vertex");
+  // Attributes are one per vertex or none (a reader's bug otherwise; the
+  // later stages index them by vertex).
+  if (!m.normals.empty() && m.normals.size() != m.positions.size())
+    fail(path, "has " + std::to_string(m.normals.size()) + " normals for " + std::to_string(m.positions.size()) + " vertices");
+  if (!m.texcoords.empty() && m.texcoords.size() != m.positions.size())
+    fail(path, "has " + std::to_string(m.texcoords.size()) + " texture coordinates for " +
+                   std::to_string(m.positions.size()) + " vertices");
   // Normals that are not finite would poison every frame: drop them.
   for (const auto& n : m.normals)
     if (!posetween::detail::finite(n)) {

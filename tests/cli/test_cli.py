@@ -649,6 +649,16 @@ class hostile(cli_case):
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertLess(json.loads(p.stdout)["rms"], 1e-12)
 
+    def test_ply_vertex_element_twice(self):
+        # Found by the fuzzer (fuzz/regressions/read_ply): a second vertex
+        # element resized the positions, not the first one's normals.
+        head = ("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                "property float nx\nproperty float ny\nproperty float nz\nelement vertex 3\nproperty float x\n"
+                "property float y\nproperty float z\nend_header\n0 0 0 0 0 1\n0 0 0\n1 0 0\n0 1 0\n")
+        with open(self.path("twice.ply"), "w") as f:
+            f.write(head)
+        self.refused(self.path("twice.ply"), "declares the vertex element twice")
+
     def test_file_growing_while_read(self):
         # A writer appends vertices as fast as it can while tween_cli reads:
         # the file is read once, to the size it had, so the run ends (read
