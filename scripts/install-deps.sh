@@ -26,6 +26,7 @@ fi
 
 packages=(build-essential cmake pkg-config
           libglm-dev libopenmesh-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev
+          libnanoflann-dev    # the kd-tree of posetween/match_rigid.hpp
           catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy
           assimp-testmodels   # outside models for the tests (Khronos glTF samples)
           libclang-rt-14-dev) # FuzzedDataProvider.h, for the fuzz targets' replay tests

@@ -8,6 +8,7 @@ if(NOT POSETWEEN_BUILD_FUZZERS)
   set(TWEEN_TINYGLTF TinyGLTF::TinyGLTF)
 endif()
 find_package(CLI11 REQUIRED)
+find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geometry)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -23,7 +24,7 @@ add_library(tween_stages STATIC
   encode_mesh.cpp encode_gltf.cpp encode_gltf_scene.cpp obj_template.cpp output_files.cpp write_frames.cpp console.cpp interrupt.cpp)
 target_include_directories(tween_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tween_stages PUBLIC posetween::posetween Threads::Threads
-                      PRIVATE posetween_warnings ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} nlohmann_json::nlohmann_json)
+                      PRIVATE posetween_warnings ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} nlohmann_json::nlohmann_json nanoflann::nanoflann)
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
 # containers (instantiated in our file, so not silenced as a system header).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

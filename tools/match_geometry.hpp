@@ -4,14 +4,9 @@
 // shapes alone, exactly and deterministically, with the symmetric case
 // reported instead of guessed.
 //
-// Method: a congruence test. Two anchor vertices of START are chosen by the
-// rarity of their distance to the centroid; every pair of END vertices at
-// the same distances (within the tolerance) proposes one rigid frame; a
-// hypothesis is kept when every START vertex then finds its own END vertex
-// within the tolerance, one to one (a hash grid of END's vertices). The
-// kept hypotheses, refitted over all pairs, are the shape's symmetries that
-// map START onto END; they are counted. Bounded: at most max_hypotheses
-// frames are tried.
+// Method: posetween::match_rigid (include/posetween/match_rigid.hpp), a
+// congruence test through a kd-tree (nanoflann); this stage turns its
+// statuses into messages.
 // Refuses (io_error naming the files): different vertex counts (welded or
 // remeshed surfaces are not handled yet), a scaled copy ("scaled by s"), a
 // mirror image, a collinear or one-point shape, no fit (the best share of
