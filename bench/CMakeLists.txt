@@ -33,3 +33,9 @@ endforeach()
 
 add_executable(read_floor read_floor.cpp)
 target_link_libraries(read_floor PRIVATE posetween_warnings)
+
+# match_rigid against the kd-tree floor (and the dragon: bench/get_dragon.sh).
+find_package(nanoflann REQUIRED)
+add_executable(match_bench match_bench.cpp)
+target_link_libraries(match_bench PRIVATE posetween::posetween posetween_warnings benchmark::benchmark nanoflann::nanoflann)
+target_compile_options(match_bench PRIVATE -O2 -DNDEBUG)

@@ -17,8 +17,9 @@
 /// (within the tolerance) proposes one rigid frame. A frame is rejected
 /// early when one of 16 probe vertices has no END vertex near its image;
 /// otherwise every START vertex takes the nearest unused END vertex within
-/// three tolerances (a kd-tree), near-duplicates are settled by swapping
-/// partners that are closer crossed, and the motion refitted over all pairs
+/// three tolerances (a kd-tree), near-duplicates (the vertices that could
+/// not take their nearest) are settled by swapping partners that are closer
+/// crossed, and the motion refitted over all pairs
 /// (fit_rigid) is kept when its rms is within the tolerance. Bounded: at
 /// most max_hypotheses frames. Cost: O(n log n) for the sorts and the tree,
 /// plus O(n log n) per frame that passes its probes (one per symmetry, for
@@ -177,14 +178,12 @@ class congruence {
     return have_q;
   }
 
-  /// 16 probes spread over the distances to the centroid (the far ones
-  /// first: they are the most sensitive to a wrong frame).
+  /// 16 probes: the farthest vertex from the centroid (the most sensitive
+  /// to a wrong frame) and 15 spread evenly through the file's order.
   void choose_probes(const std::vector<double>& da) {
-    std::vector<std::uint32_t> order(a_.size());
-    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return da[x] > da[y] || (da[x] == da[y] && x < y); });
-    const std::size_t k = std::min<std::size_t>(16, order.size());
-    for (std::size_t j = 0; j < k; ++j) probes_.push_back(order[j * (order.size() - 1) / std::max<std::size_t>(k - 1, 1)]);
+    probes_.push_back(std::uint32_t(std::max_element(da.begin(), da.end()) - da.begin()));
+    const std::size_t k = std::min<std::size_t>(15, a_.size());
+    for (std::size_t j = 0; j < k; ++j) probes_.push_back(std::uint32_t(j * (a_.size() - 1) / std::max<std::size_t>(k - 1, 1)));
   }
 
   static mat3<double> frame(const vec3<double>& u, const vec3<double>& v) {
@@ -195,17 +194,21 @@ class congruence {
   }
 
   /// The nearest `to` point within `reach` of x that `used` does not hold
-  /// (all of them when used is empty), or -1.
-  std::int64_t nearest(const vec3<double>& x, double reach, const std::vector<bool>* used) const {
+  /// (all of them when used is empty), or -1; `first` says whether it is
+  /// the nearest of all.
+  std::int64_t nearest(const vec3<double>& x, double reach, const std::vector<bool>* used, bool* first = nullptr) const {
     const double q[3] = {x.x, x.y, x.z};
-    for (std::size_t k = 8;; k *= 8) {
+    for (std::size_t k = 1;; k *= 8) {
       k = std::min(k, b_.size());
       idx_.resize(k);
       d2_.resize(k);
       const std::size_t found = tree_.knnSearch(q, k, idx_.data(), d2_.data());
       for (std::size_t i = 0; i < found; ++i) {
         if (d2_[i] > reach * reach) return -1;
-        if (!used || !(*used)[idx_[i]]) return idx_[i];
+        if (!used || !(*used)[idx_[i]]) {
+          if (first) *first = i == 0 && k == 1;
+          return idx_[i];
+        }
       }
       if (found < k || k == b_.size()) return -1;
     }
@@ -221,17 +224,19 @@ class congruence {
     for (const std::uint32_t i : probes_)
       if (nearest(image(i), reach, nullptr) < 0) return;
     std::vector<bool> used(b_.size(), false);
-    std::vector<std::uint32_t> partner(a_.size());
+    std::vector<std::uint32_t> partner(a_.size()), crossed;
     for (std::size_t i = 0; i < a_.size(); ++i) {
-      const std::int64_t j = nearest(image(i), reach, &used);
+      bool first = true;
+      const std::int64_t j = nearest(image(i), reach, &used, &first);
       if (j < 0) {
         best_matched = std::max(best_matched, i);
         return;
       }
       used[std::size_t(j)] = true;
       partner[i] = std::uint32_t(j);
+      if (!first) crossed.push_back(std::uint32_t(i));
     }
-    settle(partner, image);
+    settle(partner, crossed, image);
     std::vector<vec3<double>> to(a_.size());
     for (std::size_t i = 0; i < a_.size(); ++i) to[i] = b_[partner[i]];
     const auto fit = fit_rigid(a_, to);
@@ -245,14 +250,17 @@ class congruence {
   }
 
   /// Near-duplicates (distinct points closer than the reach) may have been
-  /// taken crossed by the greedy pass: swap two partners when the nearest
-  /// `to` point of a vertex's image belongs to another vertex and swapping
-  /// shortens the two pairs together.
-  template <class F> void settle(std::vector<std::uint32_t>& partner, const F& image) const {
+  /// taken crossed by the greedy pass (`crossed`: the vertices that did not
+  /// get the nearest point of their image): swap two partners when the
+  /// nearest `to` point of a vertex's image belongs to another vertex and
+  /// swapping shortens the two pairs together.
+  template <class F>
+  void settle(std::vector<std::uint32_t>& partner, const std::vector<std::uint32_t>& crossed, const F& image) const {
+    if (crossed.empty()) return;
     std::vector<std::uint32_t> owner(b_.size());
     for (std::uint32_t i = 0; i < partner.size(); ++i) owner[partner[i]] = i;
     for (int pass = 0; pass < 2; ++pass)
-      for (std::uint32_t i = 0; i < partner.size(); ++i) {
+      for (const std::uint32_t i : crossed) {
         const vec3<double> xi = image(i);
         const std::int64_t j = nearest(xi, 3 * tol_, nullptr);
         if (j < 0 || std::uint32_t(j) == partner[i]) continue;
@@ -268,12 +276,12 @@ class congruence {
   }
 
   void search() {
-    std::vector<double> db(b_.size());
-    std::vector<std::uint32_t> order(b_.size());
-    for (std::uint32_t j = 0; j < b_.size(); ++j) db[j] = norm(b_[j] - cb_), order[j] = j;
-    std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return db[x] < db[y] || (db[x] == db[y] && x < y); });
+    std::vector<std::pair<double, std::uint32_t>> by_distance(b_.size());
+    for (std::uint32_t j = 0; j < b_.size(); ++j) by_distance[j] = {norm(b_[j] - cb_), j};
+    std::sort(by_distance.begin(), by_distance.end());  // by distance, then index: deterministic
     std::vector<double> sorted(b_.size());
-    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = db[order[k]];
+    std::vector<std::uint32_t> order(b_.size());
+    for (std::size_t k = 0; k < by_distance.size(); ++k) sorted[k] = by_distance[k].first, order[k] = by_distance[k].second;
     auto near = [&](double d) {
       const auto lo = std::lower_bound(sorted.begin(), sorted.end(), d - tol_) - sorted.begin();
       const auto hi = std::upper_bound(sorted.begin(), sorted.end(), d + tol_) - sorted.begin();
