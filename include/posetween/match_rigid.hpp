@@ -145,35 +145,45 @@ class congruence {
     return s / double(p.size());
   }
 
-  static std::size_t count_near(const std::vector<double>& sorted, double x, double tol) {
-    return std::size_t(std::upper_bound(sorted.begin(), sorted.end(), x + tol) -
-                       std::lower_bound(sorted.begin(), sorted.end(), x - tol));
+  /// For every i, how many of `d` lie within tol of d[i]: one sweep of two
+  /// pointers over the sorted values.
+  static std::vector<std::uint32_t> counts_near(const std::vector<double>& d, double tol) {
+    std::vector<std::pair<double, std::uint32_t>> by(d.size());
+    for (std::uint32_t i = 0; i < d.size(); ++i) by[i] = {d[i], i};
+    std::sort(by.begin(), by.end());
+    std::vector<std::uint32_t> count(d.size());
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t k = 0; k < by.size(); ++k) {
+      while (by[lo].first < by[k].first - tol) ++lo;
+      while (hi < by.size() && by[hi].first <= by[k].first + tol) ++hi;
+      count[by[k].second] = std::uint32_t(hi - lo);
+    }
+    return count;
   }
 
   /// The first anchor: the rarest distance to the centroid (away from it);
   /// the second: the rarest of those away from the first one's line, the
   /// farthest from it on a tie.
   bool choose_anchors(const std::vector<double>& da) {
-    std::vector<double> sorted = da;
-    std::sort(sorted.begin(), sorted.end());
+    const std::vector<std::uint32_t> count = counts_near(da, tol_);
     const double floor = 4 * tol_;
     std::size_t best = SIZE_MAX;
     bool have_p = false;
     for (std::size_t i = 0; i < a_.size(); ++i) {
       if (da[i] <= floor) continue;
-      const std::size_t c = count_near(sorted, da[i], tol_);
-      if (c < best) best = c, p_ = i, have_p = true;
+      if (count[i] < best) best = count[i], p_ = i, have_p = true;
     }
     if (!have_p) return false;
     const vec3<double> u = a_[p_] - ca_;
+    const double nu = norm(u);
     best = SIZE_MAX;
     double spread = 0;
     bool have_q = false;
     for (std::size_t i = 0; i < a_.size(); ++i) {
-      const double side = norm(cross(u, a_[i] - ca_)) / norm(u);
+      if (count[i] > best) continue;
+      const double side = norm(cross(u, a_[i] - ca_)) / nu;  // distance from the first anchor's line
       if (side <= floor) continue;
-      const std::size_t c = count_near(sorted, da[i], tol_);
-      if (c < best || (c == best && side > spread)) best = c, spread = side, q_ = i, have_q = true;
+      if (count[i] < best || side > spread) best = count[i], spread = side, q_ = i, have_q = true;
     }
     return have_q;
   }
