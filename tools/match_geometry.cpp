@@ -2,15 +2,94 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <unordered_map>
 
 #include <posetween/match_rigid.hpp>
 
 #include "console.hpp"
 
 namespace tween {
+namespace {
+
+/// Vertices at the same place, merged: `points` one per cluster (its first
+/// vertex, in file order), `cluster` of each vertex, `first` vertex of each
+/// cluster. Two vertices merge when within `w` of the cluster's first one
+/// (a hash grid of cells w wide).
+struct welded {
+  std::vector<vec3d> points;
+  std::vector<std::uint32_t> cluster, first;
+};
+
+welded weld(const std::vector<vec3d>& p, double w) {
+  welded out;
+  out.cluster.resize(p.size());
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  const auto cell = [&](double v) { return std::int64_t(std::floor(v / w)); };
+  const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    const auto h = [](std::int64_t v) { return std::uint64_t(v) & 0x1FFFFF; };
+    return h(x) << 42 | h(y) << 21 | h(z);
+  };
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const std::int64_t cx = cell(p[i].x), cy = cell(p[i].y), cz = cell(p[i].z);
+    std::int64_t found = -1;
+    for (std::int64_t dx = -1; dx <= 1 && found < 0; ++dx)
+      for (std::int64_t dy = -1; dy <= 1 && found < 0; ++dy)
+        for (std::int64_t dz = -1; dz <= 1 && found < 0; ++dz) {
+          const auto it = cells.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (const std::uint32_t c : it->second)
+            if (posetween::detail::norm(out.points[c] - p[i]) <= w) {
+              found = c;
+              break;
+            }
+        }
+    if (found < 0) {
+      found = std::int64_t(out.points.size());
+      out.points.push_back(p[i]);
+      out.first.push_back(i);
+      cells[key(cx, cy, cz)].push_back(std::uint32_t(found));
+    }
+    out.cluster[i] = std::uint32_t(found);
+  }
+  return out;
+}
+
+/// The weld tolerance: what the input's precision can blur (a copy that
+/// went through float, 16 float ulps of the coordinates' size), and never
+/// more than a quarter of the matching tolerance.
+double weld_tolerance(const std::vector<vec3d>& a, const std::vector<vec3d>& b, double tolerance) {
+  double size = 0;
+  for (const auto* p : {&a, &b})
+    for (const vec3d& v : *p) size = std::max({size, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  return std::min(tolerance / 4, 16 * double(std::numeric_limits<float>::epsilon()) * std::max(size, 1e-300));
+}
+
+}  // namespace
 
 geometry_match match_geometry(const mesh& start, const std::string& start_path, const mesh& pose,
                               const std::string& pose_path, const geometry_options& options) {
+  if (start.positions.size() != pose.positions.size()) {
+    // Duplicated vertices (STL writes three per triangle; UV seams split
+    // vertices): weld both sides, match the distinct points, map back. Only
+    // then: a scan's distinct near-duplicates would weld differently on the
+    // two sides, so vertex sets of the same size are matched as they are.
+    const double w = weld_tolerance(start.positions, pose.positions, options.tolerance);
+    const welded a = weld(start.positions, w), b = weld(pose.positions, w);
+    if (a.points.size() != b.points.size())
+      throw io_error(pose_path + ": has " + std::to_string(pose.positions.size()) + " vertices (" +
+                     std::to_string(b.points.size()) + " distinct), " + start_path + " has " +
+                     std::to_string(start.positions.size()) + " (" + std::to_string(a.points.size()) +
+                     " distinct): matching by geometry needs the same vertex set (remeshed surfaces are not "
+                     "handled yet)");
+    geometry_match g = match_geometry(mesh{a.points, {}, {}, {}, {}, {}}, start_path, mesh{b.points, {}, {}, {}, {}, {}},
+                                      pose_path, options);
+    std::vector<std::uint32_t> partner(start.positions.size());
+    for (std::size_t i = 0; i < partner.size(); ++i) partner[i] = b.first[g.partner[a.cluster[i]]];
+    g.partner = std::move(partner);
+    g.welded = {a.points.size(), b.points.size()};
+    return g;
+  }
   using posetween::match_status;
   posetween::match_options<double> o;
   o.tolerance = std::max(options.tolerance, 1e-300);
@@ -24,10 +103,7 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
                        " rigid motions map it onto this pose within the tolerance; --symmetry smallest takes the one "
                        "that turns least");
       break;
-    case match_status::size_mismatch:
-      throw io_error(pose_path + ": has " + std::to_string(pose.positions.size()) + " vertices, " + start_path + " has " +
-                     std::to_string(start.positions.size()) + ": matching by geometry needs the same vertex set (welded or "
-                     "remeshed surfaces are not handled yet)");
+    case match_status::size_mismatch:  // not reached: different sizes are welded above
     case match_status::too_few_points:
     case match_status::degenerate:
       throw io_error(start_path + ": is collinear or a single point: its vertices cannot be matched by geometry");
@@ -45,13 +121,17 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
                      std::to_string(m.tried) + " frames matched " + std::to_string(m.best_matched) + " of " +
                      std::to_string(start.positions.size()) + " vertices within the tolerance " + fmt(o.tolerance, 3));
   }
-  return {m.partner, m.symmetries.size(), m.transform};
+  return {m.partner, m.symmetries.size(), m.transform, {}};
 }
 
 matched_pose match_by_geometry(const scene& start, const std::string& start_path, scene&& pose,
                                const std::string& pose_path, const geometry_options& options,
-                               std::vector<std::string>& warnings) {
+                               std::vector<std::string>& warnings, std::vector<std::string>& notes) {
   const geometry_match g = match_geometry(start.geometry, start_path, pose.geometry, pose_path, options);
+  if (g.welded)
+    notes.push_back(pose_path + ": vertices welded to match: " + std::to_string(pose.geometry.positions.size()) + " -> " +
+                    std::to_string(g.welded->second) + " distinct (" + start_path + ": " +
+                    std::to_string(start.geometry.positions.size()) + " -> " + std::to_string(g.welded->first) + ")");
   if (g.symmetries > 1)
     warnings.push_back(pose_path + ": the shape has " + std::to_string(g.symmetries) +
                        " symmetries that fit; using the one that turns least (" +

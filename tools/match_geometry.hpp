@@ -7,12 +7,18 @@
 // Method: posetween::match_rigid (include/posetween/match_rigid.hpp), a
 // congruence test through a kd-tree (nanoflann); this stage turns its
 // statuses into messages.
-// Refuses (io_error naming the files): different vertex counts (welded or
-// remeshed surfaces are not handled yet), a scaled copy ("scaled by s"), a
+// Different vertex counts (STL's three vertices per triangle, UV seams):
+// both sides are welded (vertices within what the input's precision can
+// blur), the distinct points matched, and each START vertex given the first
+// END vertex of its partner's cluster.
+// Refuses (io_error naming the files): vertex sets that differ after
+// welding (remeshed surfaces are not handled yet), a scaled copy ("scaled by s"), a
 // mirror image, a collinear or one-point shape, no fit (the best share of
 // vertices matched), and a symmetric shape unless `smallest` is asked for.
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <posetween/rigid.hpp>
@@ -32,15 +38,19 @@ struct geometry_match {
   std::vector<std::uint32_t> partner;  ///< END vertex of each START vertex
   std::size_t symmetries = 0;          ///< proper rigid motions that fit
   posetween::rigidd transform;         ///< START -> END, refitted over all pairs
+  /// When the vertex counts differed: the distinct points (START, END) that
+  /// welding left.
+  std::optional<std::pair<std::size_t, std::size_t>> welded;
 };
 
 geometry_match match_geometry(const mesh& start, const std::string& start_path, const mesh& pose,
                               const std::string& pose_path, const geometry_options& options);
 
 /// `pose` in START's vertex order, through match_geometry; warnings (a
-/// symmetry resolved by `smallest`) go to `warnings`.
+/// symmetry resolved by `smallest`) go to `warnings`, what was done (a
+/// weld) to `notes`.
 matched_pose match_by_geometry(const scene& start, const std::string& start_path, scene&& pose,
                                const std::string& pose_path, const geometry_options& options,
-                               std::vector<std::string>& warnings);
+                               std::vector<std::string>& warnings, std::vector<std::string>& notes);
 
 }  // namespace tween

@@ -255,21 +255,24 @@ matched_pose match_pose(const settings& s, const scene& start, scene&& pose, con
   geometry_options g;
   g.tolerance = s.tolerance * bbox_diagonal(start.geometry.positions);
   g.smallest = s.symmetry == "smallest";
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings, notes;
   auto by_geometry = [&] {
-    matched_pose m = match_by_geometry(start, s.inputs[0], std::move(pose), path, g, warnings);
+    matched_pose m = match_by_geometry(start, s.inputs[0], std::move(pose), path, g, warnings, notes);
     for (const auto& w : warnings) say.warn(w);
+    for (const auto& n : notes) say.info(n);
     return m;
   };
   if (s.match == "geometry") return by_geometry();
   const mesh& a = start.geometry;
   const mesh& b = pose.geometry;
-  if (s.match == "auto" && a.positions.size() == b.positions.size()) {
-    const bool same_faces = a.face_sizes == b.face_sizes && a.face_indices == b.face_indices;
+  if (s.match == "auto") {
+    const bool same_faces = a.positions.size() == b.positions.size() && a.face_sizes == b.face_sizes &&
+                            a.face_indices == b.face_indices;
     if (!same_faces || !(posetween::fit_rigid(a.positions, b.positions).rms <= g.tolerance)) {
       try {
         matched_pose m = by_geometry();
-        say.info(path + ": vertices matched by geometry (its order or faces differ from " + s.inputs[0] + "'s)");
+        say.info(path + ": vertices matched by geometry (its vertices, their order or its faces differ from " +
+                 s.inputs[0] + "'s)");
         return m;
       } catch (const io_error&) {
         // fall through: the index match says what is wrong

@@ -1367,6 +1367,52 @@ class matching(cli_case):
         for k in range(5):
             self.assertEqual(open(self.path("idx", "f%d.obj" % k)).read(), open(self.path("ref", "f%d.obj" % k)).read())
 
+    def write_stl(self, path, v, tris):
+        with open(path, "wb") as f:
+            f.write(b"\0" * 80 + struct.pack("<I", len(tris)))
+            for t in tris:
+                f.write(struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v[i]) for i in t) + b"\0\0")
+
+    def test_welded_vertices_soup_against_stl(self):
+        # The same model as a triangle soup OBJ (three vertices per triangle,
+        # as exporters split vertices at UV seams and flat normals) and as
+        # STL (whose reader keeps one vertex per position), its triangles in
+        # another order: welded, matched, and the frames keep START's
+        # topology, landing on END's vertices.
+        bumpy = self.v + np.random.default_rng(9).normal(0, 0.02, self.v.shape)
+        tris = [[f[0], f[i], f[i + 1]] for f in self.faces for i in range(1, len(f) - 1)]
+        bumpy = bumpy.astype(np.float32).astype(float)
+        soup = bumpy[np.array(tris).ravel()]
+        mf.write_obj(self.start, soup, [[3 * k, 3 * k + 1, 3 * k + 2] for k in range(len(tris))])
+        moved = (ROT.apply(bumpy) + TRANS).astype(np.float32).astype(float)
+        order = np.random.default_rng(2).permutation(len(tris))
+        self.write_stl(self.path("end.stl"), moved, [tris[k] for k in order])
+        for how in ("geometry", "auto"):
+            _, err = self.assert_ok(self.start, self.path("end.stl"), "-n", 3, "-o", self.path(how, "f%d.obj"),
+                                    "--match", how, "--precision", 9)
+            self.assertIn("(%s: %d -> %d)" % (self.start, len(soup), len(bumpy)), err)
+            last = mf.read_obj(self.path(how, "f2.obj"))[0]
+            self.assertEqual(len(last), len(soup))  # START's topology
+            expected = moved[np.array(tris).ravel()]
+            self.assertLess(np.abs(last - expected).max(), 1e-6)  # END's vertices, in START's order
+        # Vertex sets that differ even after welding: refused, saying so.
+        mf.write_obj(self.path("fewer.obj"), moved[:-5], [])
+        self.assert_fails(1, self.start, self.path("fewer.obj"), "-n", 3, "-o", self.path("x", "f%d.obj"),
+                          "--match", "geometry", says=["distinct", "remeshed surfaces are not handled yet"])
+
+    def test_six_decimal_text_matches(self):
+        # Blender and most exporters write OBJ with 6 decimals: the match
+        # follows the rigidity tolerance, not float's precision.
+        bumpy = self.v + np.random.default_rng(9).normal(0, 0.02, self.v.shape)
+        perm = np.random.default_rng(4).permutation(len(self.v))
+        mf.write_obj(self.start, bumpy, self.faces, digits=6)
+        moved = ROT.apply(bumpy) + TRANS
+        inverse = np.argsort(perm)
+        mf.write_obj(self.path("perm6.obj"), moved[perm], [[int(inverse[i]) for i in f] for f in self.faces], digits=6)
+        out, _ = self.assert_ok(self.start, self.path("perm6.obj"), "-n", 2, "-o", self.path("six", "f%d.obj"), "--json")
+        rep = json.loads(out)
+        self.assertLess(rep["rms"], 1e-5)
+
     def test_symmetric_shapes_are_counted_not_guessed(self):
         cube_s, cube_e = os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj")
         self.assert_fails(1, cube_s, cube_e, "-n", 4, "-o", self.path("c", "f_%02d.stl"), "--match", "geometry",
