@@ -126,6 +126,12 @@ TEST_CASE("fit_rigid: coordinates too large to square, and very heavy weights, s
   const auto f = fit_rigid(a, moved(a, x), o);
   REQUIRE(f.status == fit_status::ok);
   CHECK(rot_error(f.transform.rotation, x.rotation) <= 1e-12);
+  // Corners at the largest double need a translation past it: non_finite,
+  // not an infinite answer (fuzz/regressions/fit).
+  const double big = std::numeric_limits<double>::max();
+  const std::vector<vec3<double>> c0{{0, big, big}, {big, big, big}, {big, 1, 1}};
+  const std::vector<vec3<double>> c1{{big, big, big}, {big, big, big}, {1, 1, 1}};
+  CHECK(fit_rigid(c0, c1).status == fit_status::non_finite);
   // Truly non-finite input is still refused.
   auto b = a;
   b[2].y = 1e308 * 10;

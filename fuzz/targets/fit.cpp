@@ -40,7 +40,15 @@ template <class T> void robustness(FuzzedDataProvider& in) {
     opt.weight_count = weights.size();
   }
   const auto fit = pt::fit_rigid(from, to, opt);
-  if (n > 0) FUZZ_CHECK((fit.status == pt::fit_status::non_finite) == !finite);
+  // non_finite exactly for non-finite input, or (finite input near the
+  // largest T) a translation T cannot hold.
+  if (n > 0 && !finite) FUZZ_CHECK(fit.status == pt::fit_status::non_finite);
+  if (n > 0 && finite && fit.status == pt::fit_status::non_finite) {
+    double big = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) big = std::max({big, std::abs(double(from[i][c])), std::abs(double(to[i][c]))});
+    FUZZ_CHECK(big > double(std::numeric_limits<T>::max()) / 4);
+  }
   if (fit.status == pt::fit_status::ok) {
     FUZZ_CHECK(unit(fit.transform.rotation, 1e-5));
     FUZZ_CHECK(pt::detail::finite(fit.transform.translation));

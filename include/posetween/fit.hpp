@@ -21,7 +21,7 @@ enum class fit_status {
   ok,              ///< unique best transform
   too_few_points,  ///< no points (or all weights zero)
   size_mismatch,   ///< source, target (and weights) differ in count
-  non_finite,      ///< NaN or infinity in a coordinate or weight, or a negative weight
+  non_finite,      ///< NaN or infinity in a coordinate or weight, a negative weight, or a translation past T's range
   degenerate       ///< the rotation is not unique (one point, coincident or collinear points)
 };
 
@@ -422,6 +422,12 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
       for (int c = 0; c < 3; ++c) r.transform.translation[c] = std::ldexp(r.transform.translation[c], shift);
       r.rms = std::ldexp(r.rms, shift);
       r.max_error = std::ldexp(r.max_error, shift);
+      // Points near the largest double can need a translation past it (the
+      // fuzzer's 1.8e308 corners): an answer T cannot hold.
+      if (!detail::finite(r.transform.translation)) {
+        out.status = fit_status::non_finite;
+        return out;
+      }
       return r;
     }
     out.status = fit_status::non_finite;
