@@ -146,4 +146,37 @@ matched_pose match_by_geometry(const scene& start, const std::string& start_path
   return out;
 }
 
+matched_pose match_parts_by_geometry(const scene_parts& start, const scene_parts& pose, const std::vector<std::size_t>& pairs,
+                                     const geometry_options& options, std::vector<std::string>& warnings,
+                                     std::vector<std::string>& notes) {
+  const mesh& a = start.geometry.geometry;
+  const mesh& b = pose.geometry.geometry;
+  matched_pose out{pose.path, std::vector<vec3d>(a.positions.size()), {}};
+  const bool normals = !b.normals.empty() && !a.normals.empty();
+  if (normals) out.normals.resize(a.positions.size());
+  auto points = [](const mesh& m, const part& p) {
+    mesh own;
+    for (const std::uint32_t v : p.vertices) own.positions.push_back(m.positions[v]);
+    return own;
+  };
+  for (std::size_t p = 0; p < start.parts.size(); ++p) {
+    const part& pa = start.parts[p];
+    const part& pb = pose.parts[pairs[p]];
+    const std::string name_a = start.path + " (part '" + pa.name + "')", name_b = pose.path + " (part '" + pb.name + "')";
+    const geometry_match g = match_geometry(points(a, pa), name_a, points(b, pb), name_b, options);
+    if (g.symmetries > 1)
+      warnings.push_back(name_b + ": the part has " + std::to_string(g.symmetries) +
+                         " symmetries that fit; using the one that turns least, as --symmetry smallest asks");
+    if (g.welded)
+      notes.push_back(name_b + ": vertices welded to match: " + std::to_string(pb.vertices.size()) + " -> " +
+                      std::to_string(g.welded->second) + " distinct");
+    for (std::size_t i = 0; i < pa.vertices.size(); ++i) {
+      const std::uint32_t v = pb.vertices[g.partner[i]];
+      out.positions[pa.vertices[i]] = b.positions[v];
+      if (normals) out.normals[pa.vertices[i]] = b.normals[v];
+    }
+  }
+  return out;
+}
+
 }  // namespace tween

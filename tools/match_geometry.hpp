@@ -53,4 +53,10 @@ matched_pose match_by_geometry(const scene& start, const std::string& start_path
                                const std::string& pose_path, const geometry_options& options,
                                std::vector<std::string>& warnings, std::vector<std::string>& notes);
 
+/// A scene of parts in START's vertex order, each pair of parts (paired by
+/// name or order, pair_parts) matched by geometry on its own.
+matched_pose match_parts_by_geometry(const scene_parts& start, const scene_parts& pose, const std::vector<std::size_t>& pairs,
+                                     const geometry_options& options, std::vector<std::string>& warnings,
+                                     std::vector<std::string>& notes);
+
 }  // namespace tween

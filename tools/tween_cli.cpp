@@ -282,6 +282,36 @@ matched_pose match_pose(const settings& s, const scene& start, scene&& pose, con
   return match_by_index(start, s.inputs[0], std::move(pose), path);
 }
 
+/// One pose of a scene of parts in START's vertex order: each part by
+/// index, or by geometry (--match geometry; auto when the index match fails).
+matched_pose match_scene_pose(const settings& s, const std::string& match, const scene_parts& a, const scene_parts& b,
+                              const std::vector<std::size_t>& pairs, messages& say) {
+  auto by_geometry = [&] {
+    geometry_options g;
+    g.tolerance = s.tolerance * bbox_diagonal(a.geometry.geometry.positions);
+    g.smallest = s.symmetry == "smallest";
+    std::vector<std::string> warnings, notes;
+    matched_pose m = match_parts_by_geometry(a, b, pairs, g, warnings, notes);
+    for (const auto& w : warnings) say.warn(w);
+    for (const auto& n : notes) say.info(n);
+    return m;
+  };
+  if (match == "geometry") return by_geometry();
+  if (match == "index") return match_parts(a, b, pairs);
+  try {
+    return match_parts(a, b, pairs);
+  } catch (const io_error& index_error) {
+    try {
+      matched_pose m = by_geometry();
+      say.info(b.path + ": the parts' vertices matched by geometry (their vertices, order or faces differ from " +
+               a.path + "'s)");
+      return m;
+    } catch (const io_error&) {
+      throw index_error;
+    }
+  }
+}
+
 poses read_poses(const settings& s, messages& say) {
   const parts_mode mode = s.parts == "whole" ? parts_mode::whole
                           : s.parts == "components" ? parts_mode::components : parts_mode::automatic;
@@ -303,13 +333,15 @@ poses read_poses(const settings& s, messages& say) {
     } else if (out.parts.size() == 1 && mode != parts_mode::components) {
       out.keys.push_back(match_pose(s, out.start, std::move(pose), s.inputs[i], say));
     } else {
-      if (s.match == "geometry")
-        throw usage_error("--match geometry matches one body; this scene has " + std::to_string(out.parts.size()) +
-                          " parts (--parts whole to match it as one)");
       const std::vector<part> parts = parts_of(pose, mode, stem);
       const double tolerance = s.tolerance * bbox_diagonal(out.start.geometry.positions);
       const scene_parts a{out.start, out.parts, s.inputs[0]}, b{pose, parts, s.inputs[i]};
-      out.keys.push_back(match_parts(a, b, pair_parts(a, b, how, tolerance, used)));
+      if (s.match == "geometry" && how == part_matching::nearest)
+        throw usage_error("--match-parts nearest pairs parts by their vertices in order; with --match geometry, "
+                          "pair them by name or order");
+      const std::vector<std::size_t> pairs = pair_parts(a, b, how, tolerance, used);
+      // nearest has paired the parts by their vertices in order: by index.
+      out.keys.push_back(match_scene_pose(s, how == part_matching::nearest ? "index" : s.match, a, b, pairs, say));
     }
   }
   if (out.parts.size() > 1)

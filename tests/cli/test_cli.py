@@ -1400,6 +1400,44 @@ class matching(cli_case):
         self.assert_fails(1, self.start, self.path("fewer.obj"), "-n", 3, "-o", self.path("x", "f%d.obj"),
                           "--match", "geometry", says=["distinct", "remeshed surfaces are not handled yet"])
 
+    def test_scene_with_nodes_and_vertices_in_another_order(self):
+        # A glTF scene of three asymmetric parts, written again with its
+        # nodes in another order and each mesh's vertices shuffled (faces
+        # renumbered): parts paired by name, each matched by geometry; every
+        # node's last frame is its END pose.
+        rng = np.random.default_rng(21)
+        blobs, meshes_a, meshes_b, motions = [], [], [], []
+        for k in range(3):
+            v = rng.normal(0, 1, (40 + 10 * k, 3)) * [1, 0.6, 0.3] + [4 * k, 0, 0]
+            tris = [[i, i + 1, i + 2] for i in range(0, len(v) - 2, 3)]
+            x = Rotation.from_rotvec(rng.normal(0, 1, 3))
+            t = rng.normal(0, 2, 3)
+            moved = x.apply(v) + t
+            perm = rng.permutation(len(v))
+            inverse = np.argsort(perm)
+            meshes_a.append((v, tris, None, None))
+            meshes_b.append((moved[perm], [[int(inverse[i]) for i in f] for f in tris], None, None))
+            motions.append((x, t))
+        names = ["arm", "base", "lid"]
+        mf.write_gltf_scene(self.path("a.glb"), [{"name": n, "mesh": k} for k, n in enumerate(names)], [0, 1, 2], meshes_a,
+                            binary=True)
+        order = [2, 0, 1]
+        mf.write_gltf_scene(self.path("b.glb"), [{"name": names[k], "mesh": i} for i, k in enumerate(order)], [0, 1, 2],
+                            [meshes_b[k] for k in order], binary=True)
+        self.assert_fails(1, self.path("a.glb"), self.path("b.glb"), "-n", 3, "-o", self.path("i", "f%d.obj"),
+                          "--match", "index")
+        for how in (None, "geometry"):
+            args = ["--match", how] if how else []
+            _, err = self.assert_ok(self.path("a.glb"), self.path("b.glb"), "-n", 3, "-o", self.path(how or "auto", "f%d.obj"),
+                                    "--precision", 9, *args)
+            if not how:
+                self.assertIn("matched by geometry", err)
+            last = mf.read_obj(self.path(how or "auto", "f2.obj"))[0]
+            expected = np.concatenate([motions[k][0].apply(meshes_a[k][0].astype(np.float32)) + motions[k][1] for k in range(3)])
+            self.assertLess(np.abs(last - expected).max(), 1e-4)
+        self.assert_fails(2, self.path("a.glb"), self.path("b.glb"), "-n", 3, "-o", self.path("n", "f%d.obj"),
+                          "--match", "geometry", "--match-parts", "nearest", says=["by name or order"])
+
     def test_six_decimal_text_matches(self):
         # Blender and most exporters write OBJ with 6 decimals: the match
         # follows the rigidity tolerance, not float's precision.
