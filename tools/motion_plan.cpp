@@ -229,9 +229,13 @@ void motion_plan::make_body(body& b, const plan_settings& settings) {
   b.path = posetween::make_path(poses, times, o);
   if (!b.path) {
     const std::string who = bodies_.size() > 1 ? " (" + b.name + ")" : std::string();
-    const std::string why = b.path.status() == posetween::path_status::undefined_turn_axis
-                                ? "--turns asks for extra turns on a segment whose poses do not rotate (no axis to turn about)"
-                                : std::string("cannot build the path: ") + posetween::to_string(b.path.status());
+    const std::string why =
+        b.path.status() == posetween::path_status::undefined_turn_axis
+            ? "--turns asks for extra turns on a segment whose poses do not rotate (no axis to turn about)"
+        : b.path.status() == posetween::path_status::not_converged
+            ? "the smooth path's key rates did not converge (segments of very different durations next to fast "
+              "turns); make --key-frames more even, or use --interp linear"
+            : std::string("cannot build the path: ") + posetween::to_string(b.path.status());
     throw run_error(keys_.front().path + " ... " + keys_.back().path + who + ": " + why);
   }
 }

@@ -73,7 +73,7 @@ std::vector<part> obj_parts(const std::string& path, const obj_scan& scan, const
   std::vector<obj_block> blocks;
   for (const auto& b : scan.blocks)
     if (b.kind == (objects ? 'o' : 'g')) blocks.push_back(b);
-  if (blocks.empty() || m.positions.size() != scan.vertices.size()) return {whole_part(m, stem)};
+  if (blocks.empty()) return {whole_part(m, stem)};
   std::vector<part> parts;
   std::vector<std::uint32_t> owner(m.positions.size());
   if (blocks.front().first_vertex > 0) blocks.insert(blocks.begin(), obj_block{'o', stem, 0});
@@ -139,7 +139,7 @@ class obj_parser {
     for (std::size_t i = 0; i < scan_.vertices.size(); ++i)
       if (!posetween::detail::finite(scan_.vertices[i]))
         fail(path_, "vertex " + std::to_string(i) + " has a non-finite or unreadable coordinate");
-    m.positions = scan_.vertices;
+    m.positions = std::move(scan_.vertices);  // not needed after this: no second copy of a large mesh
     attributes(m);
     if (short_faces_)
       out.warnings.push_back(std::to_string(short_faces_) + " faces of fewer than 3 corners were dropped");
@@ -221,16 +221,18 @@ class obj_parser {
 }  // namespace
 
 scene read_obj(const std::string& path, std::uint64_t size) {
-  const std::string bytes = read_bytes(path, size);
   obj_parser parser(path);
-  const char* p = bytes.data();
-  const char* end = p + bytes.size();
-  std::size_t line = 1;
-  while (p < end) {
-    const char* eol = p;
-    while (eol < end && *eol != '\n') ++eol;
-    parser.line(p, eol, line++);
-    p = eol + 1;
+  {  // the file's bytes go before the mesh is assembled: the peak is one of them, not both
+    const std::string bytes = read_bytes(path, size);
+    const char* p = bytes.data();
+    const char* end = p + bytes.size();
+    std::size_t line = 1;
+    while (p < end) {
+      const char* eol = p;
+      while (eol < end && *eol != '\n') ++eol;
+      parser.line(p, eol, line++);
+      p = eol + 1;
+    }
   }
   return parser.finish();
 }

@@ -256,9 +256,10 @@ void skip(const element& e, body_reader& in) {
 
 scene read_ply(const std::string& path, std::uint64_t size) {
   const declared_counts declared = check_ply_header(path, size);  // before anything is allocated
+  scene out;
+  {  // the file's bytes go before the parts are made
   const std::string bytes = read_bytes(path, size);
   const header h = parse_header(path, bytes);
-  scene out;
   body_reader in(bytes, h);
   bool vertices = false;
   try {
@@ -282,6 +283,7 @@ scene read_ply(const std::string& path, std::uint64_t size) {
                    " vertices and " + std::to_string(declared.faces.value_or(0)) + " faces, but the file ends before them");
   } catch (const body_reader::bad_number& b) {
     fail(path, "'" + b.token.substr(0, 40) + "' is not a number where the header promises one");
+  }
   }
   out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
   return out;

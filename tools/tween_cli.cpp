@@ -329,6 +329,9 @@ poses read_poses(const settings& s, messages& say) {
     if (i == 0) {
       out.start = std::move(pose);
       out.parts = parts_of(out.start, mode, stem);
+      // From here the parts are out.parts; START's own go (a whole part is
+      // two index lists as long as the mesh: 120 MB at 10M vertices).
+      std::vector<part>().swap(out.start.parts);
       out.keys.push_back(match_start(out.start, s.inputs[0]));
     } else if (out.parts.size() == 1 && mode != parts_mode::components) {
       out.keys.push_back(match_pose(s, out.start, std::move(pose), s.inputs[i], say));

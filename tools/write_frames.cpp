@@ -92,7 +92,12 @@ class sequence_writer {
   }
 
   void run() {
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    // A writer holds one frame's vertices and its encoded bytes (about 60
+    // bytes a vertex): past 4 million vertices, one writer unless --threads
+    // says otherwise (such frames are bound by the disk anyway), so that
+    // the peak stays near the mesh's own size.
+    const bool large = start_.positions.size() > 4000000;
+    const unsigned hw = large ? 1u : std::max(1u, std::thread::hardware_concurrency());
     const unsigned workers = unsigned(std::min<long>(spec_.threads ? spec_.threads : hw, count_));
     std::vector<std::thread> pool;
     for (unsigned w = 0; w < workers; ++w) pool.emplace_back([this] { work(); });
