@@ -159,6 +159,8 @@ std::pair<const char*, const char*> json_text(const std::string& path, const std
 
 tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
   const bool binary = format_of(path) == mesh_format::glb;
+  if (size > std::numeric_limits<std::uint32_t>::max())  // tinygltf takes 32-bit sizes; GLB's own lengths are 32 bits
+    fail(path, "larger than 4 GiB, which glTF cannot address");
   const std::string bytes = read_bytes(path, size);
   const auto [json_begin, json_end] = json_text(path, bytes, binary);
   if (json_depth(json_begin, json_end, max_json_depth) > max_json_depth)
