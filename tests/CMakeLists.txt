@@ -5,7 +5,7 @@ include(Catch)
 add_library(posetween_test_main OBJECT test_main.cpp)
 target_link_libraries(posetween_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen posetween::posetween)
 
-foreach(name quat slerp rigid interpolate fit ease path match_rigid)
+foreach(name quat slerp rigid interpolate fit ease path match_rigid match_surface)
   add_executable(${name}_test ${name}_test.cpp $<TARGET_OBJECTS:posetween_test_main>)
   target_link_libraries(${name}_test PRIVATE posetween::posetween posetween_warnings
                         Catch2::Catch2 Eigen3::Eigen)
@@ -14,6 +14,7 @@ endforeach()
 # match_rigid.hpp is opt-in, with nanoflann (header-only).
 find_package(nanoflann REQUIRED)
 target_link_libraries(match_rigid_test PRIVATE nanoflann::nanoflann)
+target_link_libraries(match_surface_test PRIVATE nanoflann::nanoflann)
 
 # Every public header compiles on its own, with the project's warnings.
 file(GLOB _pt_headers RELATIVE "${PROJECT_SOURCE_DIR}/include"

@@ -132,6 +132,21 @@ TEST_CASE("fit_rigid: coordinates too large to square, and very heavy weights, s
   const std::vector<vec3<double>> c0{{0, big, big}, {big, big, big}, {big, 1, 1}};
   const std::vector<vec3<double>> c1{{big, big, big}, {big, big, big}, {1, 1, 1}};
   CHECK(fit_rigid(c0, c1).status == fit_status::non_finite);
+  // Weights 1e308 apart with a scale: one point carries all the weight, so
+  // the source has no spread and no scale (was infinite; fuzz/regressions/fit).
+  {
+    const std::vector<vec3<double>> p0{{1e-8, 1e-8, 1e-8}, {1e-8, 1e-8, 1e-300}, {-1, 1000, 1e-8}, {994.3, 1e8, 1e-8}};
+    const std::vector<vec3<double>> p1{{1e-8, 1e-8, 1e-8}, {1e-8, 1e-8, 1e-8}, {1000, 1e8, -1}, {0, 1e-8, 1e-8}};
+    std::vector<double> heavy{42.5, 1000, std::numeric_limits<double>::max(), std::numeric_limits<double>::min()};
+    fit_options<double> ho;
+    ho.weights = heavy.data();
+    ho.weight_count = heavy.size();
+    ho.with_scale = true;
+    const auto hf = fit_rigid(p0, p1, ho);
+    CHECK(hf.status == fit_status::degenerate);
+    CHECK(hf.scale == 1.0);
+    CHECK(detail::finite(hf.transform.translation));
+  }
   // Truly non-finite input is still refused.
   auto b = a;
   b[2].y = 1e308 * 10;

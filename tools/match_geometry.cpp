@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include <posetween/match_rigid.hpp>
+#include <posetween/match_surface.hpp>
 
 #include "console.hpp"
 
@@ -65,6 +66,58 @@ double weld_tolerance(const std::vector<vec3d>& a, const std::vector<vec3d>& b, 
   return std::min(tolerance / 4, 16 * double(std::numeric_limits<float>::epsilon()) * std::max(size, 1e-300));
 }
 
+/// The triangles of a mesh's polygons (fans), 3 indices each.
+std::vector<std::uint32_t> triangles_of(const mesh& m) {
+  std::vector<std::uint32_t> t;
+  std::size_t o = 0;
+  for (const std::uint32_t k : m.face_sizes) {
+    for (std::uint32_t i = 1; i + 1 < k; ++i)
+      t.insert(t.end(), {m.face_indices[o], m.face_indices[o + i], m.face_indices[o + i + 1]});
+    o += k;
+  }
+  return t;
+}
+
+/// Different vertex sets even after welding: the same surface triangulated
+/// differently? Registered from the surfaces (posetween::match_surfaces).
+geometry_match match_surface(const mesh& start, const std::string& start_path, const mesh& pose,
+                             const std::string& pose_path, const geometry_options& options, const welded& a,
+                             const welded& b) {
+  const std::string counts = "has " + std::to_string(pose.positions.size()) + " vertices (" + std::to_string(b.points.size()) +
+                             " distinct), " + start_path + " has " + std::to_string(start.positions.size()) + " (" +
+                             std::to_string(a.points.size()) + " distinct)";
+  const std::vector<std::uint32_t> ta = triangles_of(start), tb = triangles_of(pose);
+  if (ta.empty() || tb.empty())
+    throw io_error(pose_path + ": " + counts + ", and without faces on both sides their surfaces cannot be compared: "
+                   "matching by geometry needs the same vertex set or the same surface");
+  using posetween::match_status;
+  const auto m = posetween::match_surfaces(start.positions, ta, pose.positions, tb, std::max(options.tolerance, 1e-300));
+  const std::string tol = " (tolerance " + fmt(options.tolerance, 3) + ")";
+  switch (m.status) {
+    case match_status::ok: break;
+    case match_status::symmetric:
+      if (!options.smallest)
+        throw io_error(pose_path + ": " + counts + "; registered by surface, " + start_path + " is symmetric: " +
+                       std::to_string(m.symmetries) + " rigid motions land it on this surface within the tolerance; "
+                       "--symmetry smallest takes the one that turns least");
+      break;
+    case match_status::scaled:
+      throw io_error(pose_path + ": its surface is " + start_path + "'s scaled by " + fmt(m.scale) + " (by area), not moved rigidly");
+    case match_status::degenerate:
+      throw io_error(pose_path + ": " + counts + ", and the surface's principal moments are all equal (a sphere, a cube): "
+                     "re-meshed copies of such shapes cannot be registered by this version");
+    default:
+      throw io_error(pose_path + ": " + counts + ", and no rigid motion lands " + start_path +
+                     "'s vertices on its surface: the best leaves them at rms " + fmt(m.rms, 3) + ", max " +
+                     fmt(m.max_error, 3) + tol);
+  }
+  geometry_match g;
+  g.transform = m.transform;
+  g.symmetries = m.symmetries;
+  g.surface = {m.rms, m.max_error};
+  return g;
+}
+
 }  // namespace
 
 geometry_match match_geometry(const mesh& start, const std::string& start_path, const mesh& pose,
@@ -76,12 +129,7 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
     // two sides, so vertex sets of the same size are matched as they are.
     const double w = weld_tolerance(start.positions, pose.positions, options.tolerance);
     const welded a = weld(start.positions, w), b = weld(pose.positions, w);
-    if (a.points.size() != b.points.size())
-      throw io_error(pose_path + ": has " + std::to_string(pose.positions.size()) + " vertices (" +
-                     std::to_string(b.points.size()) + " distinct), " + start_path + " has " +
-                     std::to_string(start.positions.size()) + " (" + std::to_string(a.points.size()) +
-                     " distinct): matching by geometry needs the same vertex set (remeshed surfaces are not "
-                     "handled yet)");
+    if (a.points.size() != b.points.size()) return match_surface(start, start_path, pose, pose_path, options, a, b);
     geometry_match g = match_geometry(mesh{a.points, {}, {}, {}, {}, {}}, start_path, mesh{b.points, {}, {}, {}, {}, {}},
                                       pose_path, options);
     std::vector<std::uint32_t> partner(start.positions.size());
@@ -121,7 +169,7 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
                      std::to_string(m.tried) + " frames matched " + std::to_string(m.best_matched) + " of " +
                      std::to_string(start.positions.size()) + " vertices within the tolerance " + fmt(o.tolerance, 3));
   }
-  return {m.partner, m.symmetries.size(), m.transform, {}};
+  return {m.partner, m.symmetries.size(), m.transform, {}, {}};
 }
 
 matched_pose match_by_geometry(const scene& start, const std::string& start_path, scene&& pose,
@@ -136,6 +184,15 @@ matched_pose match_by_geometry(const scene& start, const std::string& start_path
     warnings.push_back(pose_path + ": the shape has " + std::to_string(g.symmetries) +
                        " symmetries that fit; using the one that turns least (" +
                        fmt(g.transform.rotation.angle() * 180 / M_PI, 5) + " deg), as --symmetry smallest asks");
+  if (g.surface) {  // START moved rigidly onto END's surface: no vertex of END is START's
+    notes.push_back(pose_path + ": its vertices differ from " + start_path + "'s (" +
+                    std::to_string(pose.geometry.positions.size()) + " against " +
+                    std::to_string(start.geometry.positions.size()) + "): registered by surface; " + start_path +
+                    " lands on its surface within rms " + fmt(g.surface->first, 3) + ", max " + fmt(g.surface->second, 3));
+    matched_pose out{pose_path, {}, {}};
+    for (const vec3d& p : start.geometry.positions) out.positions.push_back(g.transform.apply(p));
+    return out;
+  }
   matched_pose out{pose_path, std::vector<vec3d>(g.partner.size()), {}};
   const bool normals = pose.geometry.normals.size() == pose.geometry.positions.size();
   if (normals) out.normals.resize(g.partner.size());
@@ -170,6 +227,11 @@ matched_pose match_parts_by_geometry(const scene_parts& start, const scene_parts
     if (g.welded)
       notes.push_back(name_b + ": vertices welded to match: " + std::to_string(pb.vertices.size()) + " -> " +
                       std::to_string(g.welded->second) + " distinct");
+    if (g.surface) {  // re-meshed part: START's part moved onto it
+      for (const std::uint32_t v : pa.vertices) out.positions[v] = g.transform.apply(a.positions[v]);
+      notes.push_back(name_b + ": registered by surface (its vertices differ); rms " + fmt(g.surface->first, 3));
+      continue;
+    }
     for (std::size_t i = 0; i < pa.vertices.size(); ++i) {
       const std::uint32_t v = pb.vertices[g.partner[i]];
       out.positions[pa.vertices[i]] = b.positions[v];

@@ -11,8 +11,12 @@
 // both sides are welded (vertices within what the input's precision can
 // blur), the distinct points matched, and each START vertex given the first
 // END vertex of its partner's cluster.
-// Refuses (io_error naming the files): vertex sets that differ after
-// welding (remeshed surfaces are not handled yet), a scaled copy ("scaled by s"), a
+// Vertex sets that differ even after welding (quads against triangles, a
+// re-meshed export): the motion from the surfaces (posetween::
+// match_surfaces: area-weighted moments, then point-to-plane ICP against
+// END's triangles); START's vertices are moved rigidly and land on END's
+// surface within the reported rms and max distance.
+// Refuses (io_error naming the files): surfaces that do not fit, a scaled copy ("scaled by s"), a
 // mirror image, a collinear or one-point shape, no fit (the best share of
 // vertices matched), and a symmetric shape unless `smallest` is asked for.
 
@@ -41,6 +45,10 @@ struct geometry_match {
   /// When the vertex counts differed: the distinct points (START, END) that
   /// welding left.
   std::optional<std::pair<std::size_t, std::size_t>> welded;
+  /// When even the welded vertex sets differ (a re-meshed surface): no
+  /// partners; `transform` registered from the surfaces, and how far
+  /// START's vertices land from END's surface (rms, max).
+  std::optional<std::pair<double, double>> surface;
 };
 
 geometry_match match_geometry(const mesh& start, const std::string& start_path, const mesh& pose,

@@ -47,6 +47,11 @@ template <class T> void robustness(FuzzedDataProvider& in) {
     double big = 0;
     for (std::size_t i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) big = std::max({big, std::abs(double(from[i][c])), std::abs(double(to[i][c]))});
+    if (!(big > double(std::numeric_limits<T>::max()) / 4))
+      for (std::size_t i = 0; i < n; ++i)
+        std::fprintf(stderr, "from %.17g %.17g %.17g to %.17g %.17g %.17g w %.17g\n", double(from[i][0]), double(from[i][1]),
+                     double(from[i][2]), double(to[i][0]), double(to[i][1]), double(to[i][2]),
+                     weighted ? double(weights[i]) : 1.0);
     FUZZ_CHECK(big > double(std::numeric_limits<T>::max()) / 4);
   }
   if (fit.status == pt::fit_status::ok) {

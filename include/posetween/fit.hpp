@@ -519,7 +519,9 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   W alignment = 0;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) alignment += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];
-  const W s = options.with_scale && ra > W(0) ? alignment / ra2 : W(1);
+  // A source of no spread at its precision (rank 0) has no scale to fit:
+  // 1 (the fuzzer found weights 1e308 apart whose ratio overflowed).
+  const W s = options.with_scale && rank > 0 && ra > W(0) ? alignment / ra2 : W(1);
   const vec3<W> t = cb - r * ca * s;
 
   out.status = (rank >= 2 && !target_collapsed) ? fit_status::ok : fit_status::degenerate;

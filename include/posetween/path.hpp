@@ -93,6 +93,10 @@ template <class T> class pose_path;
 /// more than pi (extra turns) gets auxiliary knots along its own geodesic,
 /// so that no spline segment turns by more than pi (the caller never sees
 /// them); Newton's method solves the key rates to 1e-13 relative.
+/// Known limit (found by fuzzing): when segments turn by large angles at
+/// very different rates (2.3 rad in 0.14 s next to 1.2 rad in 10 s), the
+/// key rates may not converge; the status is then not_converged (scipy's
+/// RotationSpline stops after 10 steps and returns whatever it has).
 template <class T>
 pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& times,
                        const path_options<T>& options = {});

@@ -1395,10 +1395,37 @@ class matching(cli_case):
             self.assertEqual(len(last), len(soup))  # START's topology
             expected = moved[np.array(tris).ravel()]
             self.assertLess(np.abs(last - expected).max(), 1e-6)  # END's vertices, in START's order
-        # Vertex sets that differ even after welding: refused, saying so.
+        # Vertex sets that differ even after welding, with no faces to
+        # compare: refused, saying so.
         mf.write_obj(self.path("fewer.obj"), moved[:-5], [])
         self.assert_fails(1, self.start, self.path("fewer.obj"), "-n", 3, "-o", self.path("x", "f%d.obj"),
-                          "--match", "geometry", says=["distinct", "remeshed surfaces are not handled yet"])
+                          "--match", "geometry", says=["distinct", "without faces on both sides"])
+
+    def test_quads_against_a_remeshed_surface(self):
+        # START as quads; END the same surface re-meshed (four triangles per
+        # quad about a new centre vertex), moved, its vertices shuffled: no
+        # vertex set to match, so the motion comes from the surfaces; the
+        # frames keep START's quads and land START on END's surface.
+        bumpy = self.v + np.random.default_rng(9).normal(0, 0.01, self.v.shape)
+        mf.write_obj(self.start, bumpy, self.faces)
+        verts, tris = list(bumpy), []
+        for f in self.faces:
+            c = len(verts)
+            verts.append(np.mean(bumpy[f], axis=0))
+            tris += [[f[k], f[(k + 1) % len(f)], c] for k in range(len(f))]
+        verts = ROT.apply(np.array(verts)) + TRANS
+        perm = np.random.default_rng(6).permutation(len(verts))
+        inverse = np.argsort(perm)
+        mf.write_obj(self.path("remeshed.obj"), verts[perm], [[int(inverse[i]) for i in t] for t in tris])
+        self.assert_fails(1, self.start, self.path("remeshed.obj"), "-n", 3, "-o", self.path("x", "f%d.obj"),
+                          "--match", "index")
+        _, err = self.assert_ok(self.start, self.path("remeshed.obj"), "-n", 3, "-o", self.path("r", "f%d.obj"),
+                                "--precision", 17)
+        self.assertIn("registered by surface", err)
+        last, _, _, faces = mf.read_obj(self.path("r", "f2.obj"))
+        self.assertEqual(faces, [list(f) for f in self.faces])  # START's quads
+        self.assertEqual(len(last), len(bumpy))
+        self.assertLess(np.abs(last - (ROT.apply(bumpy) + TRANS)).max(), 1e-7)
 
     def test_scene_with_nodes_and_vertices_in_another_order(self):
         # A glTF scene of three asymmetric parts, written again with its
