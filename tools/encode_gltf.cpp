@@ -7,7 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <ostream>
 #include <sstream>
+#include <streambuf>
 #include <tuple>
 
 #include <tiny_gltf.h>
@@ -111,12 +113,30 @@ struct builder {
     model.defaultScene = 0;
   }
 
+  /// A stream that appends to a string: tinygltf writes the file straight
+  /// into `out`, not into an ostringstream copied out afterwards (for a GLB
+  /// of ten million vertices, 480 MB less at the peak).
+  struct append_to : std::streambuf {
+    explicit append_to(std::string& s) : s_(s) {}
+    std::streamsize xsputn(const char* p, std::streamsize n) override {
+      s_.append(p, std::size_t(n));
+      return n;
+    }
+    int_type overflow(int_type c) override {
+      if (c != traits_type::eof()) s_.push_back(traits_type::to_char_type(c));
+      return traits_type::not_eof(c);
+    }
+    std::string& s_;
+  };
+
   void encode(std::string& out, bool binary) {
     tinygltf::TinyGLTF writer;
-    std::ostringstream s;
+    out.clear();
+    out.reserve(bytes().size() + (binary ? 1 << 16 : bytes().size() / 3 + (1 << 16)));
+    append_to buffer(out);
+    std::ostream s(&buffer);
     if (!writer.WriteGltfSceneToStream(&model, s, !binary, binary))
       throw io_error("tinygltf could not encode the glTF");
-    out = s.str();
   }
 };
 
@@ -205,7 +225,7 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
   const int tr = b.add(floats(a.keys.translations), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
   const int ro = b.add(rotations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, 0, false, 4);
   std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
-  if (!a.displacements.empty())
+  if (!a.keys.weights.empty())  // the node has morph targets (its displacements, already in the buffer)
     channels.emplace_back(b.add(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, weights.size(), 0, false, 1),
                           "weights");
   for (const auto& [output, target] : channels) {
@@ -224,9 +244,26 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
 
 }  // namespace
 
-void encode_gltf_animation(std::string& out, bool binary, const std::vector<animated_node>& nodes) {
+void encode_gltf_animation(std::string& out, bool binary, std::vector<animated_node>&& nodes) {
   builder b;
-  for (const auto& a : nodes) add_animated_mesh(b, a);
+  // The buffer's size, about (a few alignment bytes short): grown by
+  // appending, it would pass through twice that at its last reallocation.
+  std::size_t size = 0;
+  for (const auto& a : nodes) {
+    const std::size_t v = a.layout.source.empty() ? a.local_positions.size() : a.layout.source.size();
+    size += v * (12 * (1 + a.displacements.size()) + (a.local_normals.empty() ? 0 : 12)) + a.layout.texcoords.size() * 8 +
+            a.layout.triangles.size() * 4 + a.keys.times.size() * (4 + 12 + 16 + 4 * a.displacements.size()) + 64;
+  }
+  b.bytes().reserve(size + 4 * nodes.front().keys.times.size() + 64);
+  for (auto& a : nodes) {
+    add_animated_mesh(b, a);
+    // In the buffer now: the node's own arrays go (a large mesh would
+    // otherwise be held three times over while the file is encoded).
+    a.local_positions = {};
+    a.local_normals = {};
+    a.displacements = {};
+    a.layout = {};
+  }
   tinygltf::Scene scene;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     b.model.nodes.push_back(first_pose(nodes[i], int(i)));

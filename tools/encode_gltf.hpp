@@ -66,7 +66,8 @@ struct animated_node {
 
 /// An animated glTF: one mesh and one node per entry, each node's
 /// translation and rotation (and weights) following its keys with LINEAR
-/// samplers, all sharing one time accessor.
-void encode_gltf_animation(std::string& out, bool binary, const std::vector<animated_node>& nodes);
+/// samplers, all sharing one time accessor. Consumes the nodes' arrays as
+/// it goes (their keys stay).
+void encode_gltf_animation(std::string& out, bool binary, std::vector<animated_node>&& nodes);
 
 }  // namespace tween

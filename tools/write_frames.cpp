@@ -71,7 +71,7 @@ void write_animation(const motion_plan& plan, const mesh& start, const output_sp
   std::vector<animated_node> nodes;
   for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
   std::string bytes;
-  encode_gltf_animation(bytes, spec.format == mesh_format::glb, nodes);
+  encode_gltf_animation(bytes, spec.format == mesh_format::glb, std::move(nodes));
   if (interrupted) throw interrupted_error("interrupted");
   outputs.write(0, bytes);
 }
