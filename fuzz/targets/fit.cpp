@@ -41,9 +41,10 @@ template <class T> void robustness(FuzzedDataProvider& in) {
   }
   const auto fit = pt::fit_rigid(from, to, opt);
   // non_finite exactly for non-finite input, or (finite input near the
-  // largest T) a translation T cannot hold.
+  // largest T, or a fitted scale that takes the source past it) a
+  // translation T cannot hold.
   if (n > 0 && !finite) FUZZ_CHECK(fit.status == pt::fit_status::non_finite);
-  if (n > 0 && finite && fit.status == pt::fit_status::non_finite) {
+  if (n > 0 && finite && fit.status == pt::fit_status::non_finite && !opt.with_scale) {
     double big = 0;
     for (std::size_t i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) big = std::max({big, std::abs(double(from[i][c])), std::abs(double(to[i][c]))});
