@@ -117,7 +117,7 @@ using match_tree =
 class congruence {
  public:
   congruence(const std::vector<vec3<double>>& a, const std::vector<vec3<double>>& b, double tol, std::size_t max)
-      : a_(a), b_(b), tol_(tol), max_(max), cloud_{b}, tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+      : a_(a), b_(b), tol_(tol), max_(max), cloud_{b}, tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(32)) {
     ca_ = centroid(a_);
     cb_ = centroid(b_);
     tree_.buildIndex();
