@@ -39,7 +39,6 @@ namespace {
 
 using namespace tween;
 
-
 struct settings {
   std::vector<std::string> inputs;
   long frames = 0;
