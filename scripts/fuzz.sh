@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang-14, ASan + UBSan, OpenMesh's Core
 # compiled from Debian's source) and runs them:
-#   scripts/fuzz.sh [--seconds S] [--jobs J] [--replay-only] [TARGET...]
+#   scripts/fuzz.sh [--seconds S] [--jobs J] [--seed N] [--replay-only] [TARGET...]
 # First every input of fuzz/regressions/TARGET is replayed (seconds), then
 # each target fuzzes for S seconds (default 30), J at a time (default: the
 # number of cores), from fuzz/corpus/TARGET plus what earlier runs found
 # (build/fuzz/work/TARGET). A crash, hang (over 10 s per input), leak, OOM
 # (over 2 GiB) or sanitizer report fails the script, which prints the
 # reproducer's path; add the reproducer to fuzz/regressions/TARGET once the
-# bug is fixed. Each run's log is build/fuzz/logs/TARGET.log.
+# bug is fixed. Each run's log is build/fuzz/logs/TARGET.log. --seed fixes
+# libFuzzer's random seed (CI uses one, so that the gate is the same run
+# every time; by hand, leave it out to explore).
 # Assumes scripts/install-deps.sh --fuzz has run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,12 +18,14 @@ root="$PWD"
 
 seconds=30
 jobs="$(nproc)"
+seed=0
 replay_only=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
     --replay-only) replay_only=1; shift ;;
     -*) echo "fuzz.sh: unknown option '$1'" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
@@ -84,7 +88,7 @@ run_one() {
   dict="$(dict_of "$t")"
   mkdir -p "$build/work/$t" "$build/artifacts/$t"
   local args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
-              -artifact_prefix="$build/artifacts/$t/")
+              -seed="$seed" -artifact_prefix="$build/artifacts/$t/")
   [ -n "$dict" ] && args+=(-dict="$dict")
   local seeds=("$build/work/$t")
   [ -d "$root/fuzz/corpus/$t" ] && seeds+=("$root/fuzz/corpus/$t")
@@ -103,6 +107,6 @@ run_one() {
   fi
 }
 export -f run_one dict_of
-export build root seconds
+export build root seconds seed
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || status=1
 exit "$status"
