@@ -131,6 +131,8 @@ TEST_CASE("match_rigid: mirror images, scaled copies and unrelated sets say what
   const auto n = match_rigid(from, other, o);
   CHECK(n.status == match_status::no_match);
   CHECK(n.best_matched < 300);
+  CHECK(n.best_rms > 1e-9);  // what the tolerance would need, from the closest frame
+  CHECK(std::isfinite(n.best_rms));
   // Bad input.
   CHECK(match_rigid(from, std::vector<vec3<double>>(from.begin(), from.end() - 1), o).status == match_status::size_mismatch);
   CHECK(match_rigid(std::vector<vec3<double>>(2), std::vector<vec3<double>>(2), o).status == match_status::too_few_points);

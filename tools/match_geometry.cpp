@@ -165,9 +165,15 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
       throw io_error("matching by geometry tried " + std::to_string(m.tried) +
                      " frames without settling; the shape is too regular for this version");
     case match_status::no_match:
-      throw io_error(pose_path + ": no rigid motion maps " + start_path + "'s vertices onto its own: the best of " +
-                     std::to_string(m.tried) + " frames matched " + std::to_string(m.best_matched) + " of " +
-                     std::to_string(start.positions.size()) + " vertices within the tolerance " + fmt(o.tolerance, 3));
+      if (!std::isfinite(m.best_rms))
+        throw io_error(pose_path + ": no rigid motion maps " + start_path + "'s vertices onto its own: no pair of its "
+                       "vertices lies at the distances of " + start_path + "'s anchor vertices within the tolerance " +
+                       fmt(o.tolerance, 3) + " (the shapes differ)");
+      throw io_error(pose_path + ": no rigid motion maps " + start_path + "'s vertices onto its own: the closest " +
+                     "leaves them at rms " + fmt(m.best_rms, 3) + " from its vertices (" + std::to_string(m.tried) +
+                     " frames tried, at most " + std::to_string(m.best_matched) + " of " +
+                     std::to_string(start.positions.size()) + " vertices matched one to one), over the tolerance " +
+                     fmt(o.tolerance, 3));
   }
   return {m.partner, m.symmetries.size(), m.transform, {}, {}};
 }

@@ -26,12 +26,14 @@
 /// an asymmetric shape about one).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include <nanoflann.hpp>  // only knnSearch and the adaptor: the same API in 1.4 and 1.5+
+#include <posetween/detail/sym_eigen.hpp>
 #include <posetween/fit.hpp>
 #include <posetween/slerp.hpp>
 
@@ -96,6 +98,11 @@ template <class T> struct match_result {
   T scale = T(1);
   /// Frames tried, and the most `from` points any frame matched.
   std::size_t tried = 0, best_matched = 0;
+  /// no_match: the rms distance of `from`'s images to their nearest `to`
+  /// points under the closest frame tried (what the tolerance would need),
+  /// or, when no frame was tried (no `to` pair at the anchors' distances),
+  /// under the best alignment of the principal axes.
+  T best_rms = std::numeric_limits<T>::quiet_NaN();
 
   explicit operator bool() const { return status == match_status::ok; }
 };
@@ -137,6 +144,25 @@ class congruence {
   std::vector<std::vector<std::uint32_t>> partners;
   std::size_t tried = 0, best_matched = 0;
   bool exhausted = false;
+  /// The smallest rms of a frame matched one to one (infinite if none was).
+  double best_rms = std::numeric_limits<double>::infinity();
+
+  /// With no motion found: the rms distance from every START vertex's image
+  /// to its nearest END vertex under the frame whose probes came closest
+  /// (or the best one-to-one rms, if smaller); what "nothing fits" reports.
+  double best_rms_found() const {
+    if (best_probe2_ < std::numeric_limits<double>::infinity()) return std::min(best_rms, rms_under(best_frame_));
+    // No frame was tried (no END pair at the anchors' distances): the best
+    // of the four proper alignments of the principal axes instead.
+    const mat3<double> fa = principal_axes(a_, ca_), fb = principal_axes(b_, cb_);
+    double best = best_rms;
+    for (int flip = 0; flip < 4; ++flip) {
+      const double sx = flip >= 2 ? -1 : 1, sy = flip % 2 ? -1 : 1;
+      const mat3<double> signs(vec3<double>(sx, 0, 0), vec3<double>(0, sy, 0), vec3<double>(0, 0, sx * sy));
+      best = std::min(best, rms_under(fb * signs * glm::transpose(fa)));
+    }
+    return best;
+  }
 
  private:
   static vec3<double> centroid(const std::vector<vec3<double>>& p) {
@@ -196,6 +222,31 @@ class congruence {
     for (std::size_t j = 0; j < k; ++j) probes_.push_back(std::uint32_t(j * (a_.size() - 1) / std::max<std::size_t>(k - 1, 1)));
   }
 
+  /// The rms distance from the images r (a - ca) + cb to their nearest END points.
+  double rms_under(const mat3<double>& r) const {
+    double s2 = 0;
+    for (const auto& p : a_) {
+      const vec3<double> x = r * (p - ca_) + cb_;
+      const std::int64_t j = nearest(x, std::numeric_limits<double>::infinity(), nullptr);
+      s2 += dot(b_[std::size_t(j)] - x, b_[std::size_t(j)] - x);
+    }
+    return std::sqrt(s2 / double(a_.size()));
+  }
+
+  /// The principal axes of points about c, as the columns of a rotation.
+  static mat3<double> principal_axes(const std::vector<vec3<double>>& p, const vec3<double>& c) {
+    std::array<std::array<double, 3>, 3> m{};
+    for (const auto& v : p)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m[std::size_t(i)][std::size_t(j)] += (v[i] - c[i]) * (v[j] - c[j]);
+    const auto e = sym_eigen<double, 3>(m);
+    mat3<double> f(vec3<double>(e.vectors[0][0], e.vectors[0][1], e.vectors[0][2]),
+                   vec3<double>(e.vectors[1][0], e.vectors[1][1], e.vectors[1][2]),
+                   vec3<double>(e.vectors[2][0], e.vectors[2][1], e.vectors[2][2]));
+    if (glm::determinant(f) < 0) f[2] = -f[2];
+    return f;
+  }
+
   static mat3<double> frame(const vec3<double>& u, const vec3<double>& v) {
     const vec3<double> e1 = u / norm(u);
     const vec3<double> w = v - e1 * dot(v, e1);
@@ -231,8 +282,17 @@ class congruence {
     // Slack for the frame's own error: anchors matched within tol turn the
     // frame by up to about tol / distance, which far vertices magnify.
     const double reach = 3 * tol_;
-    for (const std::uint32_t i : probes_)
-      if (nearest(image(i), reach, nullptr) < 0) return;
+    double probe2 = 0;  // the probes' squared distances to their nearest END points
+    bool near_all = true;
+    for (const std::uint32_t i : probes_) {
+      const vec3<double> x = image(i);
+      const std::int64_t j = nearest(x, std::numeric_limits<double>::infinity(), nullptr);
+      const double d2 = dot(b_[std::size_t(j)] - x, b_[std::size_t(j)] - x);
+      probe2 += d2;
+      near_all = near_all && d2 <= reach * reach;
+    }
+    if (probe2 < best_probe2_) best_probe2_ = probe2, best_frame_ = r;
+    if (!near_all) return;
     std::vector<bool> used(b_.size(), false);
     std::vector<std::uint32_t> partner(a_.size()), crossed;
     for (std::size_t i = 0; i < a_.size(); ++i) {
@@ -250,6 +310,7 @@ class congruence {
     std::vector<vec3<double>> to(a_.size());
     for (std::size_t i = 0; i < a_.size(); ++i) to[i] = b_[partner[i]];
     const auto fit = fit_rigid(a_, to);
+    best_rms = std::min(best_rms, double(fit.rms));
     if (!(fit.rms <= tol_)) return;
     best_matched = a_.size();
     for (const auto& m : motions)  // the same symmetry, found from other anchors
@@ -318,6 +379,8 @@ class congruence {
   vec3<double> ca_{0}, cb_{0};
   std::size_t p_ = 0, q_ = 0;
   std::vector<std::uint32_t> probes_;
+  double best_probe2_ = std::numeric_limits<double>::infinity();
+  mat3<double> best_frame_{1.0};
   match_cloud cloud_;
   match_tree tree_;
   mutable std::vector<std::uint32_t> idx_;
@@ -357,6 +420,7 @@ match_result<T> match_rigid(const std::vector<vec3<T>>& from, const std::vector<
   out.tried = c.tried;
   out.best_matched = c.best_matched;
   if (c.motions.empty()) {
+    out.best_rms = T(c.best_rms_found());
     out.status = c.exhausted ? match_status::too_many_hypotheses : match_status::no_match;
     if (c.exhausted || !options.diagnose) return out;
     // A mirror image, or a scaled copy? Say so rather than "no match".

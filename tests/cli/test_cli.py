@@ -1533,8 +1533,13 @@ class matching(cli_case):
                           "--match", "geometry", says=["scaled by 1.5"])
         other = self.v + np.random.default_rng(2).normal(0, 0.05, self.v.shape)
         mf.write_obj(self.path("other.obj"), other, self.faces)
-        self.assert_fails(1, self.start, self.path("other.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
-                          "--match", "geometry", says=["no rigid motion maps", "vertices within the tolerance"])
+        err = self.assert_fails(1, self.start, self.path("other.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"),
+                                "--match", "geometry", says=["no rigid motion maps", "at rms", "over the tolerance"])
+        # The best rms found: the noise moved each vertex by 0.05 per axis
+        # (0.087 in all); the best frame cannot do better than about that.
+        import re
+        rms = float(re.search(r"at rms ([0-9.e+-]+)", err).group(1))
+        self.assertTrue(0.02 < rms < 0.2, err)
         self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), "--match", "shape")
         self.assert_fails(2, self.start, self.end, "-n", 3, "-o", self.path("o", "f%d.obj"), "--symmetry", "any")
 
