@@ -190,8 +190,9 @@ void motion_plan::residuals(body& b, const std::vector<vec3d>& from) {
     b.still = b.still && from == to;
     k.rt = glm::transpose(k.fit.transform.rotation.matrix());
     k.xc = k.fit.transform.apply(b.pivot);
+    const std::vector<vec3d>& key = key_positions(j);
     for (std::size_t i = 0; i < from.size(); ++i)
-      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(residual(k, j, b.vertices[i], from[i] - b.pivot)));
+      k.largest_residual = std::max(k.largest_residual, posetween::detail::norm(residual(k, key, b.vertices[i], from[i] - b.pivot)));
   }
 }
 
@@ -332,18 +333,20 @@ void motion_plan::body_frame(const body& b, const place& p, long k, std::vector<
   const std::size_t s = p.segment;
   const key_fit& k0 = b.keys[s];
   const key_fit& k1 = b.keys[s + 1];
+  const std::vector<vec3d>& p0 = key_positions(s);  // resolved once, not per vertex
+  const std::vector<vec3d>& p1 = key_positions(s + 1);
   const double e = p.e;
   if (s == 0) {  // d0 = 0
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t v = b.vertices[i];
       const vec3d local = start_.positions[v] - b.pivot;
-      pos[v] = r * (local + residual(k1, s + 1, v, local) * e) + center;
+      pos[v] = r * (local + residual(k1, p1, v, local) * e) + center;
     }
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t v = b.vertices[i];
       const vec3d local = start_.positions[v] - b.pivot;
-      pos[v] = r * (local + (residual(k0, s, v, local) * (1 - e) + residual(k1, s + 1, v, local) * e)) + center;
+      pos[v] = r * (local + (residual(k0, p0, v, local) * (1 - e) + residual(k1, p1, v, local) * e)) + center;
     }
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -383,8 +386,10 @@ std::vector<std::vector<vec3d>> motion_plan::morph_targets(std::size_t b) const 
   if (!(largest > 1e-7 * diagonal_)) return {};
   const std::vector<vec3d> local = local_positions(b);
   std::vector<std::vector<vec3d>> targets(bd.keys.size() - 1, std::vector<vec3d>(local.size()));
-  for (std::size_t j = 1; j < bd.keys.size(); ++j)
-    for (std::size_t i = 0; i < local.size(); ++i) targets[j - 1][i] = residual(bd.keys[j], j, bd.vertices[i], local[i]);
+  for (std::size_t j = 1; j < bd.keys.size(); ++j) {
+    const std::vector<vec3d>& key = key_positions(j);
+    for (std::size_t i = 0; i < local.size(); ++i) targets[j - 1][i] = residual(bd.keys[j], key, bd.vertices[i], local[i]);
+  }
   return targets;
 }
 

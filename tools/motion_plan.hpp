@@ -132,10 +132,10 @@ class motion_plan {
   void residuals(body& b, const std::vector<vec3d>& from);
   /// Key j's vertices (key 0 may come without its own copy: START's).
   const std::vector<vec3d>& key_positions(std::size_t j) const;
-  /// The residual of key j (j > 0) at vertex v of body b, whose START
-  /// vertex about the pivot is `local`.
-  vec3d residual(const key_fit& k, std::size_t j, std::uint32_t v, const vec3d& local) const {
-    return k.rt * (key_positions(j)[v] - k.xc) - local;
+  /// The residual of a key (j > 0; `key` its vertices, key_positions(j))
+  /// at vertex v of a body, whose START vertex about the pivot is `local`.
+  static vec3d residual(const key_fit& k, const std::vector<vec3d>& key, std::uint32_t v, const vec3d& local) {
+    return k.rt * (key[v] - k.xc) - local;
   }
   void body_frame(const body& b, const place& p, long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const;
 

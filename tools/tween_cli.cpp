@@ -250,16 +250,30 @@ std::vector<std::future<scene>> read_all(const std::vector<std::string>& paths) 
 /// auto: by index when the poses list the same faces and the index fit is
 /// rigid, else by geometry, and if that fails too, by index (whose error
 /// then explains).
-matched_pose match_pose(const settings& s, const scene& start, scene&& pose, const std::string& path, messages& say) {
+/// --match geometry's options: the tolerance in START's units, --symmetry.
+geometry_options geometry_options_of(const settings& s, const scene& start) {
   geometry_options g;
   g.tolerance = s.tolerance * bbox_diagonal(start.geometry.positions);
   g.smallest = s.symmetry == "smallest";
+  return g;
+}
+
+/// Matches by geometry through `match` (given the warnings and notes to
+/// fill), then says them.
+template <class F> matched_pose told(messages& say, F&& match) {
   std::vector<std::string> warnings, notes;
+  matched_pose m = match(warnings, notes);
+  for (const auto& w : warnings) say.warn(w);
+  for (const auto& n : notes) say.info(n);
+  return m;
+}
+
+matched_pose match_pose(const settings& s, const scene& start, scene&& pose, const std::string& path, messages& say) {
+  const geometry_options g = geometry_options_of(s, start);
   auto by_geometry = [&] {
-    matched_pose m = match_by_geometry(start, s.inputs[0], std::move(pose), path, g, warnings, notes);
-    for (const auto& w : warnings) say.warn(w);
-    for (const auto& n : notes) say.info(n);
-    return m;
+    return told(say, [&](auto& warnings, auto& notes) {
+      return match_by_geometry(start, s.inputs[0], std::move(pose), path, g, warnings, notes);
+    });
   };
   if (s.match == "geometry") return by_geometry();
   const mesh& a = start.geometry;
@@ -286,14 +300,9 @@ matched_pose match_pose(const settings& s, const scene& start, scene&& pose, con
 matched_pose match_scene_pose(const settings& s, const std::string& match, const scene_parts& a, const scene_parts& b,
                               const std::vector<std::size_t>& pairs, messages& say) {
   auto by_geometry = [&] {
-    geometry_options g;
-    g.tolerance = s.tolerance * bbox_diagonal(a.geometry.geometry.positions);
-    g.smallest = s.symmetry == "smallest";
-    std::vector<std::string> warnings, notes;
-    matched_pose m = match_parts_by_geometry(a, b, pairs, g, warnings, notes);
-    for (const auto& w : warnings) say.warn(w);
-    for (const auto& n : notes) say.info(n);
-    return m;
+    return told(say, [&](auto& warnings, auto& notes) {
+      return match_parts_by_geometry(a, b, pairs, geometry_options_of(s, a.geometry), warnings, notes);
+    });
   };
   if (match == "geometry") return by_geometry();
   if (match == "index") return match_parts(a, b, pairs);
