@@ -2,6 +2,7 @@
 # Builds the libFuzzer targets (clang-14, ASan + UBSan, OpenMesh's Core
 # compiled from Debian's source) and runs them:
 #   scripts/fuzz.sh [--seconds S] [--jobs J] [--seed N] [--replay-only] [TARGET...]
+#   scripts/fuzz.sh --gate [--jobs J] [TARGET...]
 # First every input of fuzz/regressions/TARGET is replayed (seconds), then
 # each target fuzzes for S seconds (default 30), J at a time (default: the
 # number of cores), from fuzz/corpus/TARGET plus what earlier runs found
@@ -9,9 +10,17 @@
 # (over 2 GiB) or sanitizer report fails the script, which prints the
 # reproducer's path; add the reproducer to fuzz/regressions/TARGET once the
 # bug is fixed. Each run's log is build/fuzz/logs/TARGET.log. --seed fixes
-# libFuzzer's random seed (CI uses one, so that the gate is the same run
-# every time; by hand, leave it out to explore).
-# Assumes scripts/install-deps.sh --fuzz has run.
+# libFuzzer's random seed (by hand, leave it out to explore).
+#
+# --gate is CI's run, the same on every machine: each target executes a
+# fixed number of inputs (about 30 s each on a 2-core machine, the table
+# below) from seed 1, from the committed corpus only (a fresh output
+# directory), with address-space randomisation off for the fuzzer (libFuzzer
+# with a fixed seed and run count is deterministic only then: measured, two
+# runs of read_ply diverged after 13,000 inputs with ASLR on and agreed to
+# the last feature with it off). So a gate that passes here passes in CI,
+# and one that fails in CI fails here with the same reproducer. A run is
+# still cut at 3x its 30 s should a machine be much slower.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
@@ -20,6 +29,7 @@ seconds=30
 jobs="$(nproc)"
 seed=0
 replay_only=0
+gate=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -27,6 +37,7 @@ while [ $# -gt 0 ]; do
     --jobs) jobs="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --replay-only) replay_only=1; shift ;;
+    --gate) gate=1; seed=1; shift ;;
     -*) echo "fuzz.sh: unknown option '$1'" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -82,22 +93,47 @@ done
 [ "$replay_only" -eq 1 ] && exit "$status"
 [ "$status" -eq 0 ] || exit "$status"
 
-# 2. Fuzz each target for $seconds, $jobs at a time.
+# 2. Fuzz each target for $seconds (or, in the gate, for its run count),
+# $jobs at a time.
+gate_runs() {  # inputs per target in the gate: about 30 s each, measured on this 2-core machine
+  case "$1" in
+    read_obj) echo 400000 ;; read_off) echo 800000 ;; read_ply) echo 300000 ;; read_stl) echo 800000 ;;
+    read_gltf) echo 150000 ;; read_glb) echo 200000 ;; fit) echo 1000000 ;; slerp) echo 6000000 ;; path) echo 220000 ;;
+  esac
+}
+no_aslr=""
+if [ "$gate" -eq 1 ]; then
+  if setarch "$(uname -m)" -R true 2>/dev/null; then
+    no_aslr="setarch $(uname -m) -R"
+  else
+    echo "fuzz.sh: cannot turn address-space randomisation off here (setarch -R); the gate runs, but not bit for bit as elsewhere" >&2
+  fi
+fi
 run_one() {
-  local t="$1" dict
+  local t="$1" dict out
   dict="$(dict_of "$t")"
-  mkdir -p "$build/work/$t" "$build/artifacts/$t"
-  local args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
+  out="$build/work/$t"
+  [ "$gate" -eq 1 ] && { out="$build/gate/$t"; rm -rf "$out"; }
+  mkdir -p "$out" "$build/artifacts/$t"
+  local args=(-timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -reload=0
               -seed="$seed" -artifact_prefix="$build/artifacts/$t/")
+  if [ "$gate" -eq 1 ]; then
+    args+=(-runs="$(gate_runs "$t")" -max_total_time="$((3 * seconds))")
+  else
+    args+=(-max_total_time="$seconds")
+  fi
   [ -n "$dict" ] && args+=(-dict="$dict")
-  local seeds=("$build/work/$t")
+  local seeds=("$out")
   [ -d "$root/fuzz/corpus/$t" ] && seeds+=("$root/fuzz/corpus/$t")
   [ -d "$root/fuzz/regressions/$t" ] && seeds+=("$root/fuzz/regressions/$t")
-  if "$build/fuzz/fuzz_$t" "${args[@]}" "${seeds[@]}" >"$build/logs/$t.log" 2>&1; then
-    local execs cov
+  local t0=$SECONDS
+  # shellcheck disable=SC2086  # no_aslr is empty or three words
+  if $no_aslr "$build/fuzz/fuzz_$t" "${args[@]}" "${seeds[@]}" >"$build/logs/$t.log" 2>&1; then
+    local execs cov ft
     execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/logs/$t.log" | grep -o '[0-9]*$' || true)"
     cov="$(grep -o 'cov: [0-9]*' "$build/logs/$t.log" | tail -n1 | grep -o '[0-9]*' || true)"
-    echo "fuzz.sh: $t: ${seconds} s, ${execs:-?} executions, coverage ${cov:-?} edges, no finding"
+    ft="$(grep -o 'ft: [0-9]*' "$build/logs/$t.log" | tail -n1 | grep -o '[0-9]*' || true)"
+    echo "fuzz.sh: $t: $((SECONDS - t0)) s, ${execs:-?} executions, coverage ${cov:-?} edges, ${ft:-?} features, no finding"
   else
     local repro
     repro="$(grep -o "Test unit written to .*" "$build/logs/$t.log" | tail -n1 | sed 's/Test unit written to //' || true)"
@@ -106,7 +142,7 @@ run_one() {
     return 1
   fi
 }
-export -f run_one dict_of
-export build root seconds seed
+export -f run_one dict_of gate_runs
+export build root seconds seed gate no_aslr
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || status=1
 exit "$status"

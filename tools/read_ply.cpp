@@ -9,8 +9,11 @@
 #include <array>
 #include <filesystem>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "header_checks.hpp"
@@ -152,25 +155,48 @@ class body_reader {
   struct truncated {};
   struct bad_number {
     std::string token;
+    std::string expected;  // "a number", "an integer from 0 to 255", ...
   };
 
  private:
-  /// A number as its declared type reads it (a float property is rounded
-  /// to float, as the file's writer meant).
+  /// A number as its declared type reads it: a float property is rounded
+  /// to float, as the file's writer meant, and an integer property must be
+  /// an integer within its type's range (as it is in a binary file), so
+  /// '4.4e28' is no vertex index and no corner count.
   double text(ply_type t) {
     while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
     if (p_ == end_) throw truncated{};
     const char* start = p_;
     while (p_ < end_ && !(*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
-    double v = 0;
     if (t == ply_type::f32) {
       float f = 0;
-      if (std::from_chars(start, p_, f).ptr != p_) throw bad_number{std::string(start, p_)};
-      v = f;
-    } else if (std::from_chars(start, p_, v).ptr != p_) {
-      throw bad_number{std::string(start, p_)};
+      if (std::from_chars(start, p_, f).ptr != p_) throw bad_number{std::string(start, p_), "a number"};
+      return f;
     }
-    return v;
+    if (t == ply_type::f64) {
+      double v = 0;
+      if (std::from_chars(start, p_, v).ptr != p_) throw bad_number{std::string(start, p_), "a number"};
+      return v;
+    }
+    const auto [lo, hi] = range_of(t);
+    std::int64_t i = 0;
+    const auto r = std::from_chars(start, p_, i);
+    if (r.ptr != p_ || r.ec != std::errc() || i < lo || i > hi)
+      throw bad_number{std::string(start, p_), "an integer from " + std::to_string(lo) + " to " + std::to_string(hi)};
+    return double(i);
+  }
+
+  static std::pair<std::int64_t, std::int64_t> range_of(ply_type t) {
+    switch (t) {
+      case ply_type::i8: return {INT8_MIN, INT8_MAX};
+      case ply_type::u8: return {0, UINT8_MAX};
+      case ply_type::i16: return {INT16_MIN, INT16_MAX};
+      case ply_type::u16: return {0, UINT16_MAX};
+      case ply_type::i32: return {INT32_MIN, INT32_MAX};
+      case ply_type::u32: return {0, UINT32_MAX};
+      case ply_type::f32: case ply_type::f64: break;
+    }
+    return {0, 0};
   }
 
   const char* p_;
@@ -210,6 +236,16 @@ void read_vertices(const element& e, body_reader& in, mesh& m) {
   }
 }
 
+/// A value as the file had it, in the fewest digits that give it back, as
+/// a float when it is one (a count or index of any magnitude, NaN included,
+/// without a conversion to an integer type that could overflow).
+std::string shortest(double v) {
+  char buf[32];
+  const bool is_float = !std::isfinite(v) || (std::fabs(v) <= double(std::numeric_limits<float>::max()) && double(float(v)) == v);
+  const auto r = is_float ? std::to_chars(buf, buf + sizeof buf, float(v)) : std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 void read_faces(const std::string& path, const element& e, body_reader& in, mesh& m) {
   int list = -1;
   for (std::size_t i = 0; i < e.properties.size(); ++i)
@@ -226,13 +262,17 @@ void read_faces(const std::string& path, const element& e, body_reader& in, mesh
         continue;
       }
       const double count = in.value(p.count_type);
-      if (!(count >= 0) || count > 1e6) fail(path, "face " + std::to_string(f) + " has an impossible corner count");
+      if (!(count >= 0) || count > 1e6 || count != std::floor(count))
+        fail(path, "face " + std::to_string(f) + " has an impossible corner count (" + shortest(count) + ")");
       for (std::uint32_t j = 0; j < std::uint32_t(count); ++j) {
-        const double index = in.value(p.type);
+        const double index = in.value(p.type);  // a float list type can hold any double
         if (int(k) != list) continue;
-        if (!(index >= 0) || index >= double(m.positions.size()))
-          fail(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(std::int64_t(index)) +
-                         ", past the last vertex");
+        if (index != std::floor(index))
+          fail(path, "face " + std::to_string(f) + " refers to vertex " + shortest(index) + ", which is not a whole number");
+        if (index < 0) fail(path, "face " + std::to_string(f) + " refers to vertex " + shortest(index) + ", a negative index");
+        if (index >= double(m.positions.size()))
+          fail(path, "face " + std::to_string(f) + " refers to vertex " + shortest(index) + ", past the last vertex (" +
+                         std::to_string(m.positions.size()) + " vertices)");
         m.face_indices.push_back(std::uint32_t(index));
       }
       if (int(k) == list) m.face_sizes.push_back(std::uint32_t(count));
@@ -282,7 +322,7 @@ scene read_ply(const std::string& path, std::uint64_t size) {
     fail(path, "truncated or corrupt: the header declares " + std::to_string(declared.vertices.value_or(0)) +
                    " vertices and " + std::to_string(declared.faces.value_or(0)) + " faces, but the file ends before them");
   } catch (const body_reader::bad_number& b) {
-    fail(path, "'" + b.token.substr(0, 40) + "' is not a number where the header promises one");
+    fail(path, "'" + b.token.substr(0, 40) + "' is not " + b.expected + ", as the header promises");
   }
   }
   out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};

@@ -659,6 +659,17 @@ class hostile(cli_case):
             f.write(head)
         self.refused(self.path("twice.ply"), "declares the vertex element twice")
 
+    def test_ply_float_index_past_int64(self):
+        # Found by the CI's fuzz gate (fuzz/regressions/read_ply): a float
+        # index list's 4.44444e28 was converted to int64 for the message
+        # (undefined behaviour). Refused, with the value as the file has it.
+        head = ("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n").encode()
+        body = b"".join(struct.pack("<fff", *p) for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0)])
+        with open(self.path("huge.ply"), "wb") as f:
+            f.write(head + body + struct.pack("<Bfff", 3, 0, 1, 4.44444e28))
+        self.refused(self.path("huge.ply"), "refers to vertex 4.44444e+28, past the last vertex (3 vertices)")
+
     def test_file_growing_while_read(self):
         # A writer appends vertices as fast as it can while tween_cli reads:
         # the file is read once, to the size it had, so the run ends (read

@@ -191,6 +191,24 @@ TEST_CASE("read_scene: malformed PLY bodies are refused with the reason", "[stag
   CHECK_THAT(error_of(d.file("word.ply", head + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")), Catch::Contains("'x' is not a number"));
   CHECK_THAT(error_of(d.file("past.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n")), Catch::Contains("past the last vertex"));
   CHECK_THAT(error_of(d.file("nan.ply", head + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n")), Catch::Contains("non-finite"));
+  // Integer properties read as integers of their type; indices of a float
+  // list must be whole and are never converted to an integer type unchecked
+  // (the fuzzer's 4.44444e+28, fuzz/regressions/read_ply).
+  CHECK_THAT(error_of(d.file("big.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 4.4e28\n")),
+             Catch::Contains("'4.4e28' is not an integer from -2147483648 to 2147483647"));
+  CHECK_THAT(error_of(d.file("corners.ply", head + "0 0 0\n1 0 0\n0 1 0\n256 0 1 2\n")),
+             Catch::Contains("'256' is not an integer from 0 to 255"));
+  CHECK_THAT(error_of(d.file("neg.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n")), Catch::Contains("vertex -1, a negative index"));
+  const std::string float_list = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list float float vertex_indices\nend_header\n"
+                                 "0 0 0\n1 0 0\n0 1 0\n";
+  CHECK_THAT(error_of(d.file("fbig.ply", float_list + "3 0 1 4.44444e28\n")),
+             Catch::Contains("face 0 refers to vertex 4.44444e+28, past the last vertex (3 vertices)"));
+  CHECK_THAT(error_of(d.file("fhalf.ply", float_list + "3 0 1 1.5\n")), Catch::Contains("vertex 1.5, which is not a whole number"));
+  CHECK_THAT(error_of(d.file("fnan.ply", float_list + "3 0 1 nan\n")), Catch::Contains("vertex nan, which is not a whole number"));
+  CHECK_THAT(error_of(d.file("fcount.ply", float_list + "2.5 0 1 2\n")), Catch::Contains("impossible corner count (2.5)"));
+  const scene whole = read_scene(d.file("fok.ply", float_list + "3 0 1 2\n"));
+  CHECK(whole.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2});
   CHECK_THAT(error_of(d.file("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n0\n")),
              Catch::Contains("unknown PLY property type 'quaternion'"));
   CHECK_THAT(error_of(d.file("order.ply", "ply\nproperty float x\nformat ascii 1.0\nelement vertex 1\nend_header\n0\n")),
