@@ -21,7 +21,7 @@ add_library(tween_stages STATIC
   read_scene.cpp header_checks.cpp double_coordinates.cpp read_openmesh.cpp read_obj.cpp read_ply.cpp read_gltf.cpp
   parts.cpp match.cpp match_geometry.cpp assignment.cpp
   motion_plan.cpp node_motion.cpp
-  encode_mesh.cpp encode_gltf.cpp encode_gltf_scene.cpp obj_template.cpp output_files.cpp write_frames.cpp console.cpp interrupt.cpp)
+  encode_mesh.cpp gltf_file.cpp encode_gltf.cpp encode_gltf_scene.cpp obj_template.cpp output_files.cpp write_frames.cpp console.cpp interrupt.cpp)
 target_include_directories(tween_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tween_stages PUBLIC posetween::posetween Threads::Threads
                       PRIVATE posetween_warnings ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} nlohmann_json::nlohmann_json nanoflann::nanoflann)

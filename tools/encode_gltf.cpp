@@ -5,6 +5,7 @@
 #include "encode_gltf.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <ostream>
@@ -12,20 +13,13 @@
 #include <streambuf>
 #include <tuple>
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <posetween/version.hpp>
 
 namespace tween {
 namespace {
-
-/// x y z of each vector as float, as glTF stores them.
-std::vector<float> floats(const std::vector<vec3d>& v) {
-  std::vector<float> out;
-  out.reserve(v.size() * 3);
-  for (const auto& p : v) out.insert(out.end(), {float(p.x), float(p.y), float(p.z)});
-  return out;
-}
 
 struct builder {
   tinygltf::Model model;
@@ -37,68 +31,108 @@ struct builder {
     model.buffers.emplace_back();
   }
 
-  /// Appends data as a new buffer view (4-byte aligned) and an accessor.
-  template <class C>
-  int add(const std::vector<C>& data, int component, int type, std::size_t count, int target,
-          bool with_bounds, int width) {
+  /// Appends `count` elements of `width` components of type C as a new
+  /// buffer view (4-byte aligned) and accessor; fill(i, out) writes element
+  /// i's components straight into the buffer. With bounds: the accessor's
+  /// min and max, of the values as stored.
+  template <class C, class Fill>
+  int add_with(std::size_t count, int width, int component, int type, int target, bool with_bounds, Fill&& fill) {
     auto& b = bytes();
     while (b.size() % 4) b.push_back(0);
     tinygltf::BufferView view;
     view.buffer = 0;
     view.byteOffset = b.size();
-    view.byteLength = data.size() * sizeof(C);
+    view.byteLength = count * std::size_t(width) * sizeof(C);
     view.target = target;
-    const auto* raw = reinterpret_cast<const unsigned char*>(data.data());
-    b.insert(b.end(), raw, raw + view.byteLength);
-    model.bufferViews.push_back(view);
+    b.resize(b.size() + view.byteLength);
+    C element[4];
     tinygltf::Accessor a;
+    if (with_bounds) {
+      a.minValues.assign(std::size_t(width), std::numeric_limits<double>::infinity());
+      a.maxValues.assign(std::size_t(width), -std::numeric_limits<double>::infinity());
+    }
+    unsigned char* out = b.data() + view.byteOffset;
+    for (std::size_t i = 0; i < count; ++i, out += std::size_t(width) * sizeof(C)) {
+      fill(i, element);
+      std::memcpy(out, element, std::size_t(width) * sizeof(C));
+      if (with_bounds)
+        for (std::size_t c = 0; c < std::size_t(width); ++c) {
+          a.minValues[c] = std::min(a.minValues[c], double(element[c]));
+          a.maxValues[c] = std::max(a.maxValues[c], double(element[c]));
+        }
+    }
+    model.bufferViews.push_back(view);
     a.bufferView = int(model.bufferViews.size() - 1);
     a.byteOffset = 0;
     a.componentType = component;
     a.type = type;
     a.count = count;
-    if (with_bounds) {
-      a.minValues.assign(std::size_t(width), std::numeric_limits<double>::infinity());
-      a.maxValues.assign(std::size_t(width), -std::numeric_limits<double>::infinity());
-      for (std::size_t i = 0; i < count; ++i)
-        for (int c = 0; c < width; ++c) {
-          const double v = double(data[i * std::size_t(width) + std::size_t(c)]);
-          a.minValues[std::size_t(c)] = std::min(a.minValues[std::size_t(c)], v);
-          a.maxValues[std::size_t(c)] = std::max(a.maxValues[std::size_t(c)], v);
-        }
-    }
     model.accessors.push_back(a);
     return int(model.accessors.size() - 1);
   }
 
-  /// The mesh as one triangle primitive, laid out by `layout`.
-  void add_mesh(const gltf_layout& layout, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
+  /// Vectors as float VEC3s: v(i) gives element i.
+  template <class V> int add_vec3(std::size_t count, int target, bool with_bounds, V&& v) {
+    return add_with<float>(count, 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, target, with_bounds,
+                           [&](std::size_t i, float* out) {
+                             const vec3d p = v(i);
+                             out[0] = float(p.x), out[1] = float(p.y), out[2] = float(p.z);
+                           });
+  }
+  /// Floats, `width` to an element, from `values` (an animation's keys).
+  int add_floats(const std::vector<float>& values, int type, int width, bool with_bounds) {
+    return add_with<float>(values.size() / std::size_t(width), width, TINYGLTF_COMPONENT_TYPE_FLOAT, type, 0, with_bounds,
+                           [&](std::size_t i, float* out) {
+                             for (int c = 0; c < width; ++c) out[c] = values[i * std::size_t(width) + std::size_t(c)];
+                           });
+  }
+
+  /// `topology` as one triangle primitive, laid out by `layout`, with the
+  /// position of mesh vertex v given by position(v), and `normals` (one per
+  /// mesh vertex, or none).
+  template <class P>
+  void add_mesh(const mesh& topology, const gltf_layout& layout, P&& position, const std::vector<vec3d>& normals) {
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.attributes["POSITION"] = add(floats(positions), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                      positions.size(), TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);
+    const std::size_t n = layout.vertex_count(topology);
+    prim.attributes["POSITION"] = add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,
+                                           [&](std::size_t i) { return position(layout.mesh_vertex(i)); });
     // glTF requires unit normals: write them only if all can be normalised.
     bool unit = !normals.empty();
-    std::vector<float> n;
-    for (const auto& v : normals) {
-      const double len = posetween::detail::norm(v);
-      if (!(len > 0) || !std::isfinite(len)) { unit = false; break; }
-      n.push_back(float(v.x / len)); n.push_back(float(v.y / len)); n.push_back(float(v.z / len));
+    for (std::size_t i = 0; unit && i < normals.size(); ++i) {
+      const double len = posetween::detail::norm(normals[i]);
+      unit = len > 0 && std::isfinite(len);
     }
     if (unit)
-      prim.attributes["NORMAL"] = add(n, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, normals.size(),
-                                      TINYGLTF_TARGET_ARRAY_BUFFER, false, 3);
-    if (!layout.texcoords.empty()) {
-      std::vector<float> t;
-      for (const auto& v : layout.texcoords) { t.push_back(float(v.x)); t.push_back(float(v.y)); }
-      prim.attributes["TEXCOORD_0"] = add(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
-                                          layout.texcoords.size(), TINYGLTF_TARGET_ARRAY_BUFFER, false, 2);
-    }
-    if (!layout.triangles.empty())
-      prim.indices = add(layout.triangles, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                         layout.triangles.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false, 1);
-    else
+      prim.attributes["NORMAL"] = add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, false, [&](std::size_t i) {
+        const vec3d& v = normals[layout.mesh_vertex(i)];
+        return v / posetween::detail::norm(v);
+      });
+    if (!layout.texcoords.empty())
+      prim.attributes["TEXCOORD_0"] =
+          add_with<float>(layout.texcoords.size(), 2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
+                          TINYGLTF_TARGET_ARRAY_BUFFER, false, [&](std::size_t i, float* out) {
+                            out[0] = float(layout.texcoords[i].x), out[1] = float(layout.texcoords[i].y);
+                          });
+    const std::size_t triangles = layout.triangle_count(topology);
+    if (triangles > 0) {
+      // The triangles in face order, as the layout makes them: fill(i)
+      // is called for i = 0, 1, ... in turn.
+      std::size_t f = 0, k = 0;  // the face and the face's first corner whose triangles come next
+      std::uint32_t j = 1;       // the next triangle's second corner within face f
+      const auto& indices = layout.corners.empty() ? topology.face_indices : layout.corners;
+      prim.indices = add_with<std::uint32_t>(triangles, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                             TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false,
+                                             [&](std::size_t, std::uint32_t* out) {
+                                               while (j + 1 >= topology.face_sizes[f]) k += topology.face_sizes[f++], j = 1;
+                                               out[0] = indices[k], out[1] = indices[k + j], out[2] = indices[k + j + 1];
+                                               ++j;
+                                             });
+      // One accessor element is a triangle here; glTF counts indices.
+      model.accessors.back().count = 3 * triangles;
+    } else {
       prim.mode = TINYGLTF_MODE_POINTS;  // a point cloud stays a point cloud
+    }
     tinygltf::Mesh m;
     m.name = "posetween";
     m.primitives.push_back(prim);
@@ -113,9 +147,8 @@ struct builder {
     model.defaultScene = 0;
   }
 
-  /// A stream that appends to a string: tinygltf writes the file straight
-  /// into `out`, not into an ostringstream copied out afterwards (for a GLB
-  /// of ten million vertices, 480 MB less at the peak).
+  /// A stream that appends to a string: tinygltf writes the document
+  /// straight into it, not into an ostringstream copied out afterwards.
   struct append_to : std::streambuf {
     explicit append_to(std::string& s) : s_(s) {}
     std::streamsize xsputn(const char* p, std::streamsize n) override {
@@ -129,22 +162,48 @@ struct builder {
     std::string& s_;
   };
 
-  void encode(std::string& out, bool binary) {
-    tinygltf::TinyGLTF writer;
-    out.clear();
-    out.reserve(bytes().size() + (binary ? 1 << 16 : bytes().size() / 3 + (1 << 16)));
-    append_to buffer(out);
-    std::ostream s(&buffer);
-    if (!writer.WriteGltfSceneToStream(&model, s, !binary, binary))
-      throw io_error("tinygltf could not encode the glTF");
+  /// The file (gltf_file.hpp): the buffer is moved into out.bin, tinygltf
+  /// writes the document with an empty buffer (its GLB and data URI
+  /// writers would copy the buffer, then the file), and the JSON it wrote
+  /// gets the buffer's length, then frames out.bin.
+  void encode(gltf_bytes& out, bool binary, const std::string& path) {
+    std::swap(out.bin, bytes());  // out.bin's old capacity comes back to the builder, which is done with it
+    bytes().clear();
+    std::string text;
+    {
+      append_to buffer(text);
+      std::ostream s(&buffer);
+      tinygltf::TinyGLTF writer;
+      if (!writer.WriteGltfSceneToStream(&model, s, !binary, binary))
+        throw io_error(path + ": tinygltf could not encode the glTF");
+    }
+    nlohmann::json doc;
+    if (binary) {  // the JSON chunk: its length at byte 12 (little-endian), its text from byte 20
+      std::uint32_t length = 0;
+      for (int b = 0; b < 4; ++b) length |= std::uint32_t(static_cast<unsigned char>(text[std::size_t(12 + b)])) << (8 * b);
+      doc = nlohmann::json::parse(text.begin() + 20, text.begin() + 20 + length);
+    } else {
+      doc = nlohmann::json::parse(text);
+    }
+    doc["buffers"][0]["byteLength"] = out.bin.size();
+    // The spacing tinygltf's writer uses: none in a GLB, 2 in a .gltf.
+    if (binary)
+      frame_glb(path, doc.dump(), out.bin.size(), out);
+    else
+      frame_gltf_data_uri(path, doc.dump(2) + "\n", out);  // buffer 0's URI comes first: no user string precedes "buffers"
   }
 };
 
 }  // namespace
 
+std::size_t gltf_layout::triangle_count(const mesh& m) const {
+  std::size_t n = 0;
+  for (const std::uint32_t size : m.face_sizes) n += size >= 3 ? size - 2 : 0;
+  return n;
+}
+
 gltf_layout make_gltf_layout(const mesh& m) {
   gltf_layout layout;
-  std::vector<std::uint32_t> vertex_of_corner;  // with seams: the glTF vertex of each face corner
   if (!m.corner_texcoords.empty()) {
     std::map<std::tuple<std::uint32_t, double, double>, std::uint32_t> index;
     for (std::size_t k = 0; k < m.face_indices.size(); ++k) {
@@ -155,46 +214,40 @@ gltf_layout make_gltf_layout(const mesh& m) {
         layout.source.push_back(v);
         layout.texcoords.push_back(uv);
       }
-      vertex_of_corner.push_back(it->second);
+      layout.corners.push_back(it->second);
     }
   } else {
     layout.texcoords = m.texcoords;
   }
-  mesh corners;  // the faces over glTF vertices
-  corners.face_sizes = m.face_sizes;
-  corners.face_indices = vertex_of_corner.empty() ? m.face_indices : vertex_of_corner;
-  for_each_triangle(corners, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    layout.triangles.insert(layout.triangles.end(), {a, b, c});
-  });
   return layout;
 }
 
-void encode_gltf_frame(std::string& out, bool binary, const gltf_layout& layout,
-                       const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
+void encode_gltf_frame(gltf_bytes& out, bool binary, const std::string& path, const mesh& topology,
+                       const gltf_layout& layout, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
   builder b;
-  std::vector<vec3d> pos_buffer, nrm_buffer;
-  b.add_mesh(layout, layout.take(positions, pos_buffer), layout.take(normals, nrm_buffer));
+  b.bytes().reserve(layout.vertex_count(topology) * (normals.empty() ? 12 : 24) + layout.texcoords.size() * 8 +
+                    layout.triangle_count(topology) * 12 + 64);
+  b.add_mesh(topology, layout, [&](std::uint32_t v) { return positions[v]; }, normals);
   tinygltf::Node node;
   node.name = "posetween";
   node.mesh = 0;
   b.add_scene(node);
-  b.encode(out, binary);
+  b.encode(out, binary, path);
 }
 
 namespace {
 
 /// Node i's mesh (meshes[i]) and its morph targets.
 void add_animated_mesh(builder& b, const animated_node& a) {
-  std::vector<vec3d> pos_buffer, nrm_buffer, disp_buffer;
-  b.add_mesh(a.layout, a.layout.take(a.local_positions, pos_buffer), a.layout.take(a.local_normals, nrm_buffer));
+  b.add_mesh(*a.topology, a.layout, a.local_position, a.topology->normals);
   tinygltf::Mesh& mesh = b.model.meshes.back();
   if (!a.name.empty()) mesh.name = a.name;
-  for (const auto& d : a.displacements) {
-    const std::vector<vec3d>& displacement = a.layout.take(d, disp_buffer);
-    const int target = b.add(floats(displacement), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                             displacement.size(), TINYGLTF_TARGET_ARRAY_BUFFER, true, 3);  // min/max required here too
-    mesh.primitives[0].targets.push_back({{"POSITION", target}});
-    mesh.weights.push_back(0.0);
+  const std::size_t n = a.layout.vertex_count(*a.topology);
+  for (std::size_t t = 0; t < a.morph_targets; ++t) {
+    const int target = b.add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,  // min/max required here too
+                                  [&](std::size_t i) { return a.displacement(t, a.layout.mesh_vertex(i)); });
+    b.model.meshes.back().primitives[0].targets.push_back({{"POSITION", target}});
+    b.model.meshes.back().weights.push_back(0.0);
   }
 }
 
@@ -222,12 +275,11 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
   }
   for (const double w : a.keys.weights) weights.push_back(float(w));
   const std::size_t n = a.keys.rotations.size();
-  const int tr = b.add(floats(a.keys.translations), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, 0, false, 3);
-  const int ro = b.add(rotations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, 0, false, 4);
+  const int tr = b.add_vec3(n, 0, false, [&](std::size_t i) { return a.keys.translations[i]; });
+  const int ro = b.add_floats(rotations, TINYGLTF_TYPE_VEC4, 4, false);
   std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
   if (!a.keys.weights.empty())  // the node has morph targets (its displacements, already in the buffer)
-    channels.emplace_back(b.add(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, weights.size(), 0, false, 1),
-                          "weights");
+    channels.emplace_back(b.add_floats(weights, TINYGLTF_TYPE_SCALAR, 1, false), "weights");
   for (const auto& [output, target] : channels) {
     tinygltf::AnimationSampler s;
     s.input = input;
@@ -244,26 +296,18 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
 
 }  // namespace
 
-void encode_gltf_animation(std::string& out, bool binary, std::vector<animated_node>&& nodes) {
+void encode_gltf_animation(gltf_bytes& out, bool binary, const std::string& path, const std::vector<animated_node>& nodes) {
   builder b;
-  // The buffer's size, about (a few alignment bytes short): grown by
-  // appending, it would pass through twice that at its last reallocation.
-  std::size_t size = 0;
+  // The buffer's size (a few alignment bytes short): grown by appending,
+  // it would pass through twice that at its last reallocation.
+  std::size_t size = 4 * nodes.front().keys.times.size() + 64;
   for (const auto& a : nodes) {
-    const std::size_t v = a.layout.source.empty() ? a.local_positions.size() : a.layout.source.size();
-    size += v * (12 * (1 + a.displacements.size()) + (a.local_normals.empty() ? 0 : 12)) + a.layout.texcoords.size() * 8 +
-            a.layout.triangles.size() * 4 + a.keys.times.size() * (4 + 12 + 16 + 4 * a.displacements.size()) + 64;
+    const std::size_t v = a.layout.vertex_count(*a.topology);
+    size += v * (12 * (1 + a.morph_targets) + (a.topology->normals.empty() ? 0 : 12)) + a.layout.texcoords.size() * 8 +
+            a.layout.triangle_count(*a.topology) * 12 + a.keys.times.size() * (12 + 16 + 4 * a.morph_targets) + 64;
   }
-  b.bytes().reserve(size + 4 * nodes.front().keys.times.size() + 64);
-  for (auto& a : nodes) {
-    add_animated_mesh(b, a);
-    // In the buffer now: the node's own arrays go (a large mesh would
-    // otherwise be held three times over while the file is encoded).
-    a.local_positions = {};
-    a.local_normals = {};
-    a.displacements = {};
-    a.layout = {};
-  }
+  b.bytes().reserve(size);
+  for (const auto& a : nodes) add_animated_mesh(b, a);
   tinygltf::Scene scene;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     b.model.nodes.push_back(first_pose(nodes[i], int(i)));
@@ -273,12 +317,12 @@ void encode_gltf_animation(std::string& out, bool binary, std::vector<animated_n
   b.model.defaultScene = 0;
   std::vector<float> times;
   for (const double t : nodes.front().keys.times) times.push_back(float(t));
-  const int input = b.add(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, times.size(), 0, true, 1);
+  const int input = b.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, true);
   tinygltf::Animation anim;
   anim.name = "posetween";
   for (std::size_t i = 0; i < nodes.size(); ++i) add_channels(b, nodes[i], int(i), input, anim);
   b.model.animations.push_back(anim);
-  b.encode(out, binary);
+  b.encode(out, binary, path);
 }
 
 }  // namespace tween

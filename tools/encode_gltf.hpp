@@ -4,12 +4,15 @@
 // for the fit's residuals).
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
 #include <posetween/quat.hpp>
 
+#include "gltf_file.hpp"
 #include "scene.hpp"
 
 namespace tween {
@@ -18,29 +21,26 @@ namespace tween {
 /// not per frame. glTF holds one UV per vertex: where the mesh has UV seams
 /// (corner UVs that differ at a shared vertex), each distinct (vertex, UV)
 /// pair becomes a glTF vertex, `source[i]` being the mesh vertex of glTF
-/// vertex i; without seams the vertices are the mesh's own.
+/// vertex i; without seams the vertices are the mesh's own. The triangles
+/// are the fan triangulation of the mesh's faces, over `corners` (with
+/// seams) or the mesh's own face indices, made as they are written.
 struct gltf_layout {
   std::vector<std::uint32_t> source;     // empty: glTF vertex i is mesh vertex i
   std::vector<glm::dvec2> texcoords;     // one per glTF vertex, or empty
-  std::vector<std::uint32_t> triangles;  // 3 glTF vertex indices each (fan triangulation)
+  std::vector<std::uint32_t> corners;    // with seams: the glTF vertex of each face corner
 
-  /// Per-vertex data of the mesh, per glTF vertex: `values` itself without
-  /// seams, else gathered into `buffer`.
-  template <class V>
-  const std::vector<V>& take(const std::vector<V>& values, std::vector<V>& buffer) const {
-    if (source.empty() || values.empty()) return values;
-    buffer.clear();
-    buffer.reserve(source.size());
-    for (const std::uint32_t i : source) buffer.push_back(values[i]);
-    return buffer;
-  }
+  std::size_t vertex_count(const mesh& m) const { return source.empty() ? m.positions.size() : source.size(); }
+  /// The mesh vertex of glTF vertex i.
+  std::uint32_t mesh_vertex(std::size_t i) const { return source.empty() ? std::uint32_t(i) : source[i]; }
+  std::size_t triangle_count(const mesh& m) const;
 };
 gltf_layout make_gltf_layout(const mesh& m);
 
-/// A static glTF of one frame (binary: GLB; else .gltf with the buffer
-/// embedded as a data URI).
-void encode_gltf_frame(std::string& out, bool binary, const gltf_layout& layout,
-                       const std::vector<vec3d>& positions, const std::vector<vec3d>& normals);
+/// A static glTF of one frame of `topology` (its faces; binary: GLB, else
+/// .gltf with the buffer embedded as a data URI). `path` names the file in
+/// errors.
+void encode_gltf_frame(gltf_bytes& out, bool binary, const std::string& path, const mesh& topology,
+                       const gltf_layout& layout, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals);
 
 /// The keys of an animated node: one per frame.
 struct node_keys {
@@ -54,20 +54,25 @@ struct node_keys {
 
 /// One animated node of an animated glTF: its mesh stored once in the
 /// node's local frame, its keys (one per frame), and its morph targets
-/// (POSITION offsets in the local frame, one per entry of `displacements`,
-/// weighted by keys.weights).
+/// (POSITION offsets in the local frame, weighted by keys.weights). The
+/// vertices are computed as they are written into the file's buffer, not
+/// held: for a mesh of ten million vertices each array of doubles would
+/// take 240 MB.
 struct animated_node {
   std::string name;
-  gltf_layout layout;
-  std::vector<vec3d> local_positions, local_normals;
-  std::vector<std::vector<vec3d>> displacements;
+  std::shared_ptr<const mesh> own;  // with several bodies, the body's own submesh (else null)
+  const mesh* topology = nullptr;   // the faces and normals (START's orientation): *own, or START
+  gltf_layout layout;               // over *topology
+  std::function<vec3d(std::size_t)> local_position;  // of mesh vertex i, in the node's frame
+  std::size_t morph_targets = 0;
+  std::function<vec3d(std::size_t, std::size_t)> displacement;  // of target t at mesh vertex i
   node_keys keys;  // times: the same for every node
 };
 
 /// An animated glTF: one mesh and one node per entry, each node's
 /// translation and rotation (and weights) following its keys with LINEAR
-/// samplers, all sharing one time accessor. Consumes the nodes' arrays as
-/// it goes (their keys stay).
-void encode_gltf_animation(std::string& out, bool binary, std::vector<animated_node>&& nodes);
+/// samplers, all sharing one time accessor. `path` names the file in
+/// errors.
+void encode_gltf_animation(gltf_bytes& out, bool binary, const std::string& path, const std::vector<animated_node>& nodes);
 
 }  // namespace tween

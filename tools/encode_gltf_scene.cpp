@@ -189,22 +189,6 @@ std::string pack_into_bin(json& doc, const document& d, const std::string& path)
   return bin;
 }
 
-std::string base64(const std::string& in) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < in.size(); i += 3) {
-    std::uint32_t v = std::uint32_t(static_cast<unsigned char>(in[i])) << 16;
-    if (i + 1 < in.size()) v |= std::uint32_t(static_cast<unsigned char>(in[i + 1])) << 8;
-    if (i + 2 < in.size()) v |= std::uint32_t(static_cast<unsigned char>(in[i + 2]));
-    out += t[(v >> 18) & 63];
-    out += t[(v >> 12) & 63];
-    out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? t[v & 63] : '=';
-  }
-  return out;
-}
-
 /// Each node's local transform at each frame: W_parent(t)^-1 W(t), with
 /// W(t) = motion(t) W(0) for moving parts and W_parent(t) L(0) otherwise.
 std::vector<std::vector<glm::dmat4>> local_transforms(const std::vector<scene_node>& nodes, const scene_motion& m) {
@@ -242,7 +226,7 @@ bool moves(const std::vector<glm::dmat4>& local, const glm::dmat4& start) {
 
 }  // namespace
 
-void encode_gltf_scene(std::string& out, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
+void encode_gltf_scene(gltf_bytes& out, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
                        const scene_motion& motion, const std::string& output_path) {
   document d = load(start_path);
   json& doc = d.doc;
@@ -313,23 +297,15 @@ void encode_gltf_scene(std::string& out, bool binary, const std::string& start_p
   doc["buffers"][std::size_t(buffer)]["byteLength"] = data.size();
   if (!binary) doc["buffers"][std::size_t(buffer)]["uri"] = "data:application/octet-stream;base64," + base64(data);
 
-  std::string text = doc.dump();
+  out.bin.clear();
+  out.tail.clear();
+  out.bin_base64 = false;
   if (!binary) {
-    out = text;
+    out.head = doc.dump();
     return;
   }
-  while (text.size() % 4) text.push_back(' ');
-  auto put = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-  out.clear();
-  put(0x46546C67u);
-  put(2);
-  put(std::uint32_t(12 + 8 + text.size() + 8 + data.size()));
-  put(std::uint32_t(text.size()));
-  put(0x4E4F534Au);
-  out += text;
-  put(std::uint32_t(data.size()));
-  put(0x004E4942u);
-  out += data;
+  out.bin.assign(data.begin(), data.end());
+  frame_glb(output_path, doc.dump(), out.bin.size(), out);
 }
 
 }  // namespace tween

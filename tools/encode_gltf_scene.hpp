@@ -10,6 +10,7 @@
 
 #include <posetween/rigid.hpp>
 
+#include "gltf_file.hpp"
 #include "scene.hpp"
 
 namespace tween {
@@ -28,7 +29,7 @@ struct scene_motion {
 /// rewritten to resolve from there). Throws io_error naming the file; a
 /// node whose motion has no translation-rotation form in its parent's
 /// frame (a parent with non-uniform scale) is an error naming it.
-void encode_gltf_scene(std::string& out, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
+void encode_gltf_scene(gltf_bytes& out, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
                        const scene_motion& motion, const std::string& output_path);
 
 }  // namespace tween

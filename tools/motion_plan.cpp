@@ -378,26 +378,12 @@ void motion_plan::frame(long k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm
   for (const body& b : bodies_) body_frame(b, p, k, pos, nrm);
 }
 
-std::vector<std::vector<vec3d>> motion_plan::morph_targets(std::size_t b) const {
+std::size_t motion_plan::morph_target_count(std::size_t b) const {
   const body& bd = bodies_[b];
   double largest = 0;
   for (const auto& k : bd.keys) largest = std::max(largest, k.largest_residual);
   // A residual below float resolution needs no morph target.
-  if (!(largest > 1e-7 * diagonal_)) return {};
-  const std::vector<vec3d> local = local_positions(b);
-  std::vector<std::vector<vec3d>> targets(bd.keys.size() - 1, std::vector<vec3d>(local.size()));
-  for (std::size_t j = 1; j < bd.keys.size(); ++j) {
-    const std::vector<vec3d>& key = key_positions(j);
-    for (std::size_t i = 0; i < local.size(); ++i) targets[j - 1][i] = residual(bd.keys[j], key, bd.vertices[i], local[i]);
-  }
-  return targets;
-}
-
-std::vector<vec3d> motion_plan::local_positions(std::size_t b) const {
-  const body& bd = bodies_[b];
-  std::vector<vec3d> local(bd.vertices.size());
-  for (std::size_t i = 0; i < local.size(); ++i) local[i] = start_.positions[bd.vertices[i]] - bd.pivot;
-  return local;
+  return largest > 1e-7 * diagonal_ ? bd.keys.size() - 1 : 0;
 }
 
 const std::vector<vec3d>& motion_plan::key_positions(std::size_t j) const {

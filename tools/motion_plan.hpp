@@ -107,13 +107,22 @@ class motion_plan {
   /// Positions and normals of every vertex at frame k.
   void frame(long k, std::vector<vec3d>& positions, std::vector<vec3d>& normals) const;
 
-  /// Body b's START vertices about its pivot (START vertex - pivot).
-  std::vector<vec3d> local_positions(std::size_t b) const;
+  /// Body b's vertex i (START vertex bodies()[b].vertices[i]) about its
+  /// pivot.
+  vec3d local_position(std::size_t b, std::size_t i) const {
+    return start_.positions[bodies_[b].vertices[i]] - bodies_[b].pivot;
+  }
 
-  /// For glTF: the morph targets of body b (one residual per key after the
-  /// first, per vertex of the body; none when every residual of the body
-  /// is below float resolution) and their weights at frame k.
-  std::vector<std::vector<vec3d>> morph_targets(std::size_t b) const;
+  /// For glTF: body b's morph targets (one per key after the first; none
+  /// when every residual of the body is below float resolution), target
+  /// t's offset at the body's vertex i (key t + 1's residual), and the
+  /// targets' weights at frame k. Computed where they are written, not
+  /// held.
+  std::size_t morph_target_count(std::size_t b) const;
+  vec3d morph_target(std::size_t b, std::size_t t, std::size_t i) const {
+    const body& bd = bodies_[b];
+    return residual(bd.keys[t + 1], key_positions(t + 1), bd.vertices[i], local_position(b, i));
+  }
   void morph_weights(long k, std::vector<double>& weights) const;
 
  private:

@@ -134,26 +134,39 @@ void output_set::plan(const std::vector<std::string>& finals) {
   }
 }
 
-void output_set::write(std::size_t i, const std::string& bytes) {
+void output_set::write_with(std::size_t i, const std::function<void(const sink& put)>& produce) {
   std::shared_lock lock(gate());
   entry& e = entries_[i];
   const int fd = ::open(e.temp_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw io_error(e.final_path + ": cannot create: " + reason(errno));
   e.written = true;  // from here on a rollback removes it
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      throw io_error(e.final_path + ": write failed: " + reason(err));
+  struct closer {
+    int fd;
+    ~closer() {
+      if (fd >= 0) ::close(fd);
     }
-    p += n;
-    left -= std::size_t(n);
-  }
+  } file{fd};
+  produce([&](std::string_view bytes) {
+    const char* p = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fd, p, left);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        throw io_error(e.final_path + ": write failed: " + reason(errno));
+      }
+      p += n;
+      left -= std::size_t(n);
+    }
+  });
+  file.fd = -1;
   if (::close(fd) != 0) throw io_error(e.final_path + ": write failed: " + reason(errno));
+}
+
+void output_set::write(std::size_t i, const std::vector<std::string_view>& pieces) {
+  write_with(i, [&](const sink& put) {
+    for (const std::string_view bytes : pieces) put(bytes);
+  });
 }
 
 void output_set::commit() {

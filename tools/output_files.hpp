@@ -8,8 +8,10 @@
 // temporary files of every live set with abandon_all.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "errors.hpp"
@@ -44,9 +46,14 @@ class output_set {
   std::size_t size() const { return entries_.size(); }
   const std::string& final_path(std::size_t i) const { return entries_[i].final_path; }
 
-  /// Writes output i under its temporary name; thread-safe for distinct i.
-  /// Throws io_error naming the final path and the reason (disk full, ...).
-  void write(std::size_t i, const std::string& bytes);
+  /// Writes output i under its temporary name: `produce` calls put(bytes)
+  /// for each piece in turn (so that a large file need not be held whole).
+  /// Thread-safe for distinct i. Throws io_error naming the final path and
+  /// the reason (disk full, ...).
+  using sink = std::function<void(std::string_view)>;
+  void write_with(std::size_t i, const std::function<void(const sink& put)>& produce);
+  void write(std::size_t i, const std::vector<std::string_view>& pieces);
+  void write(std::size_t i, const std::string& bytes) { write(i, std::vector<std::string_view>{bytes}); }
 
   /// Renames every written file into place. Throws io_error on failure
   /// (after rolling back what it can).

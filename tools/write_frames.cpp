@@ -15,28 +15,33 @@
 namespace tween {
 namespace {
 
-/// One animated node per rigid body: its own vertices about its pivot.
+/// One animated node per rigid body: its own vertices about its pivot,
+/// computed from the plan as the encoder writes them.
 animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t b, const output_spec& spec) {
   const body& bd = plan.bodies()[b];
   animated_node a;
   const bool whole = plan.bodies().size() == 1;
-  if (!whole) a.name = bd.name;
-  std::vector<std::uint32_t> faces;
-  for (const std::size_t p : bd.parts) faces.insert(faces.end(), plan.parts()[p].faces.begin(), plan.parts()[p].faces.end());
-  std::sort(faces.begin(), faces.end());
-  const mesh own = whole ? mesh{} : submesh(start, bd.vertices, faces);
-  const mesh& m = whole ? start : own;
-  a.layout = make_gltf_layout(m);
-  a.local_positions = plan.local_positions(b);
-  a.local_normals = m.normals;
-  a.displacements = plan.morph_targets(b);
+  if (whole) {
+    a.topology = &start;
+  } else {
+    a.name = bd.name;
+    std::vector<std::uint32_t> faces;
+    for (const std::size_t p : bd.parts) faces.insert(faces.end(), plan.parts()[p].faces.begin(), plan.parts()[p].faces.end());
+    std::sort(faces.begin(), faces.end());
+    a.own = std::make_shared<const mesh>(submesh(start, bd.vertices, faces));
+    a.topology = a.own.get();
+  }
+  a.layout = make_gltf_layout(*a.topology);
+  a.local_position = [&plan, b](std::size_t i) { return plan.local_position(b, i); };
+  a.morph_targets = plan.morph_target_count(b);
+  a.displacement = [&plan, b](std::size_t t, std::size_t i) { return plan.morph_target(b, t, i); };
   std::vector<double> weights;
   for (long k = spec.first; k <= spec.last; ++k) {
     const rigidd p = plan.pose(b, k);
     a.keys.times.push_back(double(k) / spec.fps);
     a.keys.translations.push_back(p.apply(bd.pivot));
     a.keys.rotations.push_back(p.rotation);
-    if (!a.displacements.empty()) {
+    if (a.morph_targets > 0) {
       plan.morph_weights(k, weights);
       a.keys.weights.insert(a.keys.weights.end(), weights.begin(), weights.end());
     }
@@ -60,20 +65,20 @@ void write_scene_animation(const motion_plan& plan, const scene& start, const st
       for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
     }
   }
-  std::string bytes;
+  gltf_bytes bytes;
   encode_gltf_scene(bytes, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
   if (interrupted) throw interrupted_error("interrupted");
-  outputs.write(0, bytes);
+  write_gltf(outputs, 0, bytes);
 }
 
 void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
                      const std::atomic<bool>& interrupted) {
   std::vector<animated_node> nodes;
   for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
-  std::string bytes;
-  encode_gltf_animation(bytes, spec.format == mesh_format::glb, std::move(nodes));
+  gltf_bytes bytes;
+  encode_gltf_animation(bytes, spec.format == mesh_format::glb, spec.path, nodes);
   if (interrupted) throw interrupted_error("interrupted");
-  outputs.write(0, bytes);
+  write_gltf(outputs, 0, bytes);
 }
 
 /// Frames in parallel: each worker owns its buffers, so memory does not
@@ -120,6 +125,7 @@ class sequence_writer {
     std::vector<vec3d> pos, nrm;
     std::vector<posetween::mat3<double>> rotations;
     std::string bytes;
+    gltf_bytes gltf;
     for (;;) {
       const long i = next_++;
       if (i >= count_ || failed_ || interrupted_) return;
@@ -131,11 +137,15 @@ class sequence_writer {
             rotations.push_back(plan_.pose(b, spec_.first + i).rotation.matrix());
           const auto& owner = plan_.vertex_bodies();
           template_->encode(bytes, pos, [&](std::uint32_t v) { return rotations[owner[v]]; }, spec_.numbers);
-        } else if (is_gltf(spec_.format))
-          encode_gltf_frame(bytes, spec_.format == mesh_format::glb, layout_, pos, nrm);
-        else
+          outputs_.write(std::size_t(i), bytes);
+        } else if (is_gltf(spec_.format)) {
+          encode_gltf_frame(gltf, spec_.format == mesh_format::glb, outputs_.final_path(std::size_t(i)), start_, layout_,
+                            pos, nrm);
+          write_gltf(outputs_, std::size_t(i), gltf);
+        } else {
           encode_mesh(bytes, spec_.format, start_, pos, nrm, spec_.numbers);
-        outputs_.write(std::size_t(i), bytes);
+          outputs_.write(std::size_t(i), bytes);
+        }
         ++done_;
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex_);

@@ -56,6 +56,18 @@ def write_ply_ascii(path, v, faces):
             f.write("%d %s\n" % (len(face), " ".join(map(str, face))))
 
 
+def write_ply_binary(path, v, triangles):
+    """Little-endian binary PLY: float vertices, triangles as uchar/int lists."""
+    head = ("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+            "property float z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n"
+            % (len(v), len(triangles))).encode()
+    f = np.empty(len(triangles), dtype=[("n", "u1"), ("i", "<i4", 3)])
+    f["n"] = 3
+    f["i"] = triangles
+    with open(path, "wb") as out:
+        out.write(head + np.asarray(v, dtype="<f4").tobytes() + f.tobytes())
+
+
 def read_ply_binary(path):
     data = open(path, "rb").read()
     end = data.index(b"end_header\n") + len(b"end_header\n")

@@ -403,6 +403,36 @@ class gltf(cli_case):
         pos = mf.accessor(doc, binary, doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"])
         close(pos, ROT.apply(self.v) + TRANS, atol=FLOAT_TOL)
 
+    def test_large_buffers_go_to_the_file_in_pieces(self):
+        # A grid of 360,000 vertices with a noisy END (a morph target): the
+        # buffer (over 12 MB) is written from where it lies, in GLB's BIN
+        # chunk and in the .gltf's data URI (base64 in 3 MiB pieces). Read
+        # back with Python's base64 and struct: the same buffer both ways,
+        # START's vertices and faces in it, and the validator's approval.
+        n = 600
+        x, y = np.meshgrid(np.arange(n, dtype=float), np.arange(n, dtype=float))
+        v = np.stack([x.ravel(), y.ravel(), np.sin(x.ravel() / 40) * 9], 1)
+        i = np.arange(n * n).reshape(n, n)
+        a, b, c, d = i[:-1, :-1].ravel(), i[:-1, 1:].ravel(), i[1:, 1:].ravel(), i[1:, :-1].ravel()
+        tris = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
+        noise = np.random.default_rng(3).normal(0, 1e-3, v.shape)
+        mf.write_ply_binary(self.path("a.ply"), v, tris)
+        mf.write_ply_binary(self.path("b.ply"), ROT.apply(v) + TRANS + noise, tris)
+        self.assert_ok(self.path("a.ply"), self.path("b.ply"), "-n", 3, "-o", self.path("anim.glb"), "-q")
+        self.assert_ok(self.path("a.ply"), self.path("b.ply"), "-n", 3, "-o", self.path("anim.gltf"), "-q")
+        self.validate(self.path("anim.glb"), self.path("anim.gltf"))
+        glb, glb_buffers = mf.load_gltf(self.path("anim.glb"))
+        text, text_buffers = mf.load_gltf(self.path("anim.gltf"))
+        self.assertGreater(len(glb_buffers[0]), 12 << 20)
+        self.assertEqual(glb_buffers[0], text_buffers[0])
+        self.assertEqual(glb["buffers"][0]["byteLength"], len(glb_buffers[0]))
+        self.assertEqual(os.path.getsize(self.path("anim.glb")) % 4, 0)
+        prim = glb["meshes"][0]["primitives"][0]
+        self.assertEqual(len(prim["targets"]), 1)
+        local = mf.accessor_of(glb, glb_buffers, prim["attributes"]["POSITION"])
+        close(local + glb["nodes"][0]["translation"], v, atol=1e-3)  # key 0: no rotation, the pivot's translation
+        close(mf.accessor_of(glb, glb_buffers, prim["indices"]).reshape(-1, 3), tris, atol=0)
+
     def test_gltf_input_applies_node_transforms(self):
         tri = [f[:3] for f in self.faces] + [[f[0], f[2], f[3]] for f in self.faces]
         q = Rotation.from_rotvec([0.2, 0.1, -0.4])
@@ -671,10 +701,14 @@ class hostile(cli_case):
         self.refused(self.path("huge.ply"), "refers to vertex 4.44444e+28, past the last vertex (3 vertices)")
 
     def test_file_growing_while_read(self):
-        # A writer appends vertices as fast as it can while tween_cli reads:
-        # the file is read once, to the size it had, so the run ends (read
-        # or refused) within the timeout.
+        # A writer appends vertices while tween_cli reads: the file is read
+        # once, to the size it had, so the run ends (read or refused) within
+        # the timeout. The writer keeps to about 8 MB/s: flat out it
+        # appends a GB/s, and the run then only measures how fast
+        # tween_cli reads the gigabytes there were when it opened the file
+        # (65 million vertices, 25 s, at 0.5 s).
         import threading
+        import time
         grow = self.path("grow.obj")
         shutil.copy(self.start, grow)
         stop = threading.Event()
@@ -684,6 +718,7 @@ class hostile(cli_case):
                 while not stop.is_set():
                     f.write("v 1 2 3\n" * 1000)
                     f.flush()
+                    time.sleep(0.001)
         t = threading.Thread(target=append)
         t.start()
         try:

@@ -88,7 +88,7 @@ TEST_CASE("motion_plan: the pivot moves on a straight line between two keys", "[
     const vec3d want = c + (xc - c) * (double(k) / 8);
     CHECK(posetween::detail::norm(plan.pose(0, k).apply(c) - want) < 1e-13);
   }
-  CHECK(plan.morph_targets(0).empty());  // exact data: no residual worth a target
+  CHECK(plan.morph_target_count(0) == 0);  // exact data: no residual worth a target
 }
 
 TEST_CASE("motion_plan: morph weights follow the segments", "[stages][plan]") {
@@ -100,7 +100,7 @@ TEST_CASE("motion_plan: morph weights follow the segments", "[stages][plan]") {
   const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 0.5), {1, 0, 0}};
   const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-4), moved(m, x1, "c.obj", 1e-4)},
                          s, warnings);
-  REQUIRE(plan.morph_targets(0).size() == 2);
+  REQUIRE(plan.morph_target_count(0) == 2);
   std::vector<double> w;
   plan.morph_weights(0, w);
   CHECK(w == std::vector<double>{0, 0});

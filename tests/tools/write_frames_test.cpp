@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "encode_mesh.hpp"
+#include "gltf_file.hpp"
+#include "output_files.hpp"
 #include "stage_util.hpp"
 #include "write_frames.hpp"
 
@@ -92,4 +94,61 @@ TEST_CASE("write_frames: an interrupt leaves nothing behind", "[stages][write]")
     CHECK_THROWS_AS(write_frames(plan, scene{m, {}, {}, {}}, "a.obj", spec, outputs, interrupted), run_error);
   }
   CHECK(std::filesystem::is_empty(d.path));
+}
+
+TEST_CASE("gltf_file: the GLB container, byte by byte, and its 4 GiB limit", "[stages][write]") {
+  gltf_bytes out;
+  out.bin = {1, 2, 3, 4, 5};
+  frame_glb("a.glb", "{\"a\":1}", out.bin.size(), out);  // 7 bytes of JSON: one space of padding
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int b = 0; b < 4; ++b) v |= std::uint32_t(static_cast<unsigned char>(out.head[at + std::size_t(b)])) << (8 * b);
+    return v;
+  };
+  REQUIRE(out.head.size() == 12 + 8 + 8 + 8);
+  CHECK(out.head.substr(0, 4) == "glTF");
+  CHECK(u32(4) == 2);
+  CHECK(u32(8) == 12 + 8 + 8 + 8 + 5 + 3);  // the whole file, BIN padded to 8
+  CHECK(u32(12) == 8);
+  CHECK(out.head.substr(16, 4) == "JSON");
+  CHECK(out.head.substr(20, 8) == "{\"a\":1} ");
+  CHECK(u32(28) == 8);
+  CHECK(out.head.substr(32, 4) == std::string("BIN\0", 4));
+  CHECK(out.tail == std::string(3, '\0'));
+  CHECK_FALSE(out.bin_base64);
+  frame_glb("b.glb", "{}  ", 0, out);  // no data: no BIN chunk
+  CHECK(out.head.size() == 24);
+  CHECK(u32(8) == 24);
+  CHECK(out.tail.empty());
+  // 4 GiB, GLB's limit, counted before anything is written.
+  CHECK_THROWS_WITH(frame_glb("big.glb", "{}  ", std::size_t(0xFFFFFFFFu) - 31, out),
+                    Catch::Contains("big.glb: the GLB would take 4294967296 bytes, past the format's 4 GiB limit"));
+  CHECK_NOTHROW(frame_glb("fits.glb", "{}  ", std::size_t(0xFFFFFFFFu) - 35, out));
+}
+
+TEST_CASE("gltf_file: a data URI's base64 written in pieces is RFC 4648's", "[stages][write]") {
+  // RFC 4648, section 10.
+  CHECK(base64("") == "");
+  CHECK(base64("f") == "Zg==");
+  CHECK(base64("fo") == "Zm8=");
+  CHECK(base64("foo") == "Zm9v");
+  CHECK(base64("foob") == "Zm9vYg==");
+  CHECK(base64("fooba") == "Zm9vYmE=");
+  CHECK(base64("foobar") == "Zm9vYmFy");
+  gltf_bytes out;
+  CHECK_THROWS_WITH(frame_gltf_data_uri("a.gltf", "{\"buffers\":[{}]}", out), Catch::Contains("a.gltf: the glTF document has no data URI"));
+  frame_gltf_data_uri("a.gltf", "{\"uri\":\"data:application/octet-stream;base64,\"}\n", out);
+  CHECK(out.head == "{\"uri\":\"data:application/octet-stream;base64,");
+  CHECK(out.tail == "\"}\n");
+  // Past the 3 MiB a piece is encoded in, and not a multiple of 3: the
+  // file holds the base64 of the whole.
+  stage_test::temp_dir d;
+  std::string bytes(7 * 1024 * 1024 + 2, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = char((i * 2654435761u) >> 13);
+  out.bin.assign(bytes.begin(), bytes.end());
+  output_set outputs({});
+  outputs.plan({d / "x.gltf"});
+  write_gltf(outputs, 0, out);
+  outputs.commit();
+  CHECK(slurp(d / "x.gltf") == out.head + base64(bytes) + out.tail);
 }
