@@ -18,12 +18,18 @@
 
 #include <posetween/version.hpp>
 
+#include "gltf_file.hpp"
+
 namespace tween {
 namespace {
 
-struct builder {
+/// A glTF document whose buffer is made as the file is written: each
+/// buffer view records how to make its elements, and the bytes go to the
+/// sink in pieces (gltf_file.hpp). An accessor's bounds take one pass over
+/// its elements first.
+class builder {
+ public:
   tinygltf::Model model;
-  std::vector<unsigned char>& bytes() { return model.buffers[0].data; }
 
   builder() {
     model.asset.version = "2.0";
@@ -31,36 +37,39 @@ struct builder {
     model.buffers.emplace_back();
   }
 
-  /// Appends `count` elements of `width` components of type C as a new
-  /// buffer view (4-byte aligned) and accessor; fill(i, out) writes element
-  /// i's components straight into the buffer. With bounds: the accessor's
-  /// min and max, of the values as stored.
+  /// A new buffer view (4-byte aligned) and accessor of `count` elements of
+  /// `width` components of type C: fill(i, out) writes element i's
+  /// components, when the file is written, for i = 0, 1, ... in turn (and
+  /// once more before, for the bounds, so a fill with bounds must not keep
+  /// state). Fill is kept (moved) until then, with whatever it refers to.
   template <class C, class Fill>
-  int add_with(std::size_t count, int width, int component, int type, int target, bool with_bounds, Fill&& fill) {
-    auto& b = bytes();
-    while (b.size() % 4) b.push_back(0);
+  int add_with(std::size_t count, int width, int component, int type, int target, bool with_bounds, Fill fill) {
+    size_ += (4 - size_ % 4) % 4;
     tinygltf::BufferView view;
     view.buffer = 0;
-    view.byteOffset = b.size();
+    view.byteOffset = size_;
     view.byteLength = count * std::size_t(width) * sizeof(C);
     view.target = target;
-    b.resize(b.size() + view.byteLength);
-    C element[4];
+    size_ += view.byteLength;
     tinygltf::Accessor a;
     if (with_bounds) {
       a.minValues.assign(std::size_t(width), std::numeric_limits<double>::infinity());
       a.maxValues.assign(std::size_t(width), -std::numeric_limits<double>::infinity());
-    }
-    unsigned char* out = b.data() + view.byteOffset;
-    for (std::size_t i = 0; i < count; ++i, out += std::size_t(width) * sizeof(C)) {
-      fill(i, element);
-      std::memcpy(out, element, std::size_t(width) * sizeof(C));
-      if (with_bounds)
+      C element[4];
+      for (std::size_t i = 0; i < count; ++i) {
+        fill(i, element);
         for (std::size_t c = 0; c < std::size_t(width); ++c) {
           a.minValues[c] = std::min(a.minValues[c], double(element[c]));
           a.maxValues[c] = std::max(a.maxValues[c], double(element[c]));
         }
+      }
     }
+    views_.push_back({view.byteOffset, count, std::size_t(width) * sizeof(C),
+                      [fill = std::move(fill), width](std::size_t i, unsigned char* out) mutable {
+                        C element[4];
+                        fill(i, element);
+                        std::memcpy(out, element, std::size_t(width) * sizeof(C));
+                      }});
     model.bufferViews.push_back(view);
     a.bufferView = int(model.bufferViews.size() - 1);
     a.byteOffset = 0;
@@ -72,31 +81,34 @@ struct builder {
   }
 
   /// Vectors as float VEC3s: v(i) gives element i.
-  template <class V> int add_vec3(std::size_t count, int target, bool with_bounds, V&& v) {
+  template <class V> int add_vec3(std::size_t count, int target, bool with_bounds, V v) {
     return add_with<float>(count, 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, target, with_bounds,
-                           [&](std::size_t i, float* out) {
+                           [v = std::move(v)](std::size_t i, float* out) {
                              const vec3d p = v(i);
                              out[0] = float(p.x), out[1] = float(p.y), out[2] = float(p.z);
                            });
   }
-  /// Floats, `width` to an element, from `values` (an animation's keys).
-  int add_floats(const std::vector<float>& values, int type, int width, bool with_bounds) {
-    return add_with<float>(values.size() / std::size_t(width), width, TINYGLTF_COMPONENT_TYPE_FLOAT, type, 0, with_bounds,
-                           [&](std::size_t i, float* out) {
+  /// Floats, `width` to an element (an animation's keys, copied).
+  int add_floats(std::vector<float> values, int type, int width, bool with_bounds) {
+    const std::size_t count = values.size() / std::size_t(width);
+    return add_with<float>(count, width, TINYGLTF_COMPONENT_TYPE_FLOAT, type, 0, with_bounds,
+                           [values = std::move(values), width](std::size_t i, float* out) {
                              for (int c = 0; c < width; ++c) out[c] = values[i * std::size_t(width) + std::size_t(c)];
                            });
   }
 
   /// `topology` as one triangle primitive, laid out by `layout`, with the
   /// position of mesh vertex v given by position(v), and `normals` (one per
-  /// mesh vertex, or none).
+  /// mesh vertex, or none); topology, layout and normals are used until the
+  /// file is written.
   template <class P>
-  void add_mesh(const mesh& topology, const gltf_layout& layout, P&& position, const std::vector<vec3d>& normals) {
+  void add_mesh(const mesh& topology, const gltf_layout& layout, P position, const std::vector<vec3d>& normals) {
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     const std::size_t n = layout.vertex_count(topology);
+    const gltf_layout* l = &layout;
     prim.attributes["POSITION"] = add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,
-                                           [&](std::size_t i) { return position(layout.mesh_vertex(i)); });
+                                           [l, position = std::move(position)](std::size_t i) { return position(l->mesh_vertex(i)); });
     // glTF requires unit normals: write them only if all can be normalised.
     bool unit = !normals.empty();
     for (std::size_t i = 0; unit && i < normals.size(); ++i) {
@@ -104,32 +116,30 @@ struct builder {
       unit = len > 0 && std::isfinite(len);
     }
     if (unit)
-      prim.attributes["NORMAL"] = add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, false, [&](std::size_t i) {
-        const vec3d& v = normals[layout.mesh_vertex(i)];
+      prim.attributes["NORMAL"] = add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, false, [l, nv = &normals](std::size_t i) {
+        const vec3d& v = (*nv)[l->mesh_vertex(i)];
         return v / posetween::detail::norm(v);
       });
     if (!layout.texcoords.empty())
       prim.attributes["TEXCOORD_0"] =
           add_with<float>(layout.texcoords.size(), 2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
-                          TINYGLTF_TARGET_ARRAY_BUFFER, false, [&](std::size_t i, float* out) {
-                            out[0] = float(layout.texcoords[i].x), out[1] = float(layout.texcoords[i].y);
+                          TINYGLTF_TARGET_ARRAY_BUFFER, false, [l](std::size_t i, float* out) {
+                            out[0] = float(l->texcoords[i].x), out[1] = float(l->texcoords[i].y);
                           });
     const std::size_t triangles = layout.triangle_count(topology);
     if (triangles > 0) {
-      // The triangles in face order, as the layout makes them: fill(i)
-      // is called for i = 0, 1, ... in turn.
-      std::size_t f = 0, k = 0;  // the face and the face's first corner whose triangles come next
-      std::uint32_t j = 1;       // the next triangle's second corner within face f
-      const auto& indices = layout.corners.empty() ? topology.face_indices : layout.corners;
-      prim.indices = add_with<std::uint32_t>(triangles, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                             TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false,
-                                             [&](std::size_t, std::uint32_t* out) {
-                                               while (j + 1 >= topology.face_sizes[f]) k += topology.face_sizes[f++], j = 1;
-                                               out[0] = indices[k], out[1] = indices[k + j], out[2] = indices[k + j + 1];
-                                               ++j;
-                                             });
-      // One accessor element is a triangle here; glTF counts indices.
-      model.accessors.back().count = 3 * triangles;
+      // The fan triangles in face order, made in turn: face f, its first
+      // corner k, the next triangle's second corner j.
+      const std::vector<std::uint32_t>* sizes = &topology.face_sizes;
+      const std::vector<std::uint32_t>* indices = layout.corners.empty() ? &topology.face_indices : &layout.corners;
+      prim.indices = add_with<std::uint32_t>(
+          triangles, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+          false, [sizes, indices, f = std::size_t(0), k = std::size_t(0), j = std::uint32_t(1)](std::size_t, std::uint32_t* out) mutable {
+            while (j + 1 >= (*sizes)[f]) k += (*sizes)[f++], j = 1;
+            out[0] = (*indices)[k], out[1] = (*indices)[k + j], out[2] = (*indices)[k + j + 1];
+            ++j;
+          });
+      model.accessors.back().count = 3 * triangles;  // an element above is a triangle; glTF counts indices
     } else {
       prim.mode = TINYGLTF_MODE_POINTS;  // a point cloud stays a point cloud
     }
@@ -147,28 +157,10 @@ struct builder {
     model.defaultScene = 0;
   }
 
-  /// A stream that appends to a string: tinygltf writes the document
-  /// straight into it, not into an ostringstream copied out afterwards.
-  struct append_to : std::streambuf {
-    explicit append_to(std::string& s) : s_(s) {}
-    std::streamsize xsputn(const char* p, std::streamsize n) override {
-      s_.append(p, std::size_t(n));
-      return n;
-    }
-    int_type overflow(int_type c) override {
-      if (c != traits_type::eof()) s_.push_back(traits_type::to_char_type(c));
-      return traits_type::not_eof(c);
-    }
-    std::string& s_;
-  };
-
-  /// The file (gltf_file.hpp): the buffer is moved into out.bin, tinygltf
-  /// writes the document with an empty buffer (its GLB and data URI
-  /// writers would copy the buffer, then the file), and the JSON it wrote
-  /// gets the buffer's length, then frames out.bin.
-  void encode(gltf_bytes& out, bool binary, const std::string& path) {
-    std::swap(out.bin, bytes());  // out.bin's old capacity comes back to the builder, which is done with it
-    bytes().clear();
+  /// The file, to `put`: tinygltf writes the document (the buffer empty),
+  /// the JSON gets the buffer's length, and the buffer follows in pieces,
+  /// as a GLB's BIN chunk or as the base64 of a data URI.
+  void write(const byte_sink& put, bool binary, const std::string& path) {
     std::string text;
     {
       append_to buffer(text);
@@ -185,13 +177,65 @@ struct builder {
     } else {
       doc = nlohmann::json::parse(text);
     }
-    doc["buffers"][0]["byteLength"] = out.bin.size();
-    // The spacing tinygltf's writer uses: none in a GLB, 2 in a .gltf.
-    if (binary)
-      frame_glb(path, doc.dump(), out.bin.size(), out);
-    else
-      frame_gltf_data_uri(path, doc.dump(2) + "\n", out);  // buffer 0's URI comes first: no user string precedes "buffers"
+    doc["buffers"][0]["byteLength"] = size_;
+    // The spacing tinygltf's writer uses: none in a GLB, 2 (and a newline)
+    // in a .gltf, whose buffer 0 is its first data URI (no user string
+    // comes before "buffers").
+    if (binary) {
+      const around_buffer a = glb_around(path, doc.dump(), size_);
+      put(a.before);
+      write_buffer(put);
+      put(a.after);
+    } else {
+      const around_buffer a = data_uri_around(path, doc.dump(2) + "\n");
+      put(a.before);
+      base64_stream b64(put);
+      write_buffer([&](std::string_view bytes) { b64.write(bytes); });
+      b64.finish();
+      put(a.after);
+    }
   }
+
+ private:
+  /// Every view's elements in turn, in pieces of about 4 MiB.
+  void write_buffer(const byte_sink& put) {
+    std::string piece;
+    byte_stream out(piece, &put);
+    for (view_data& v : views_) {
+      out.s.resize(out.s.size() + (v.offset - written_));  // alignment
+      written_ = v.offset;
+      for (std::size_t i = 0; i < v.count; ++i) {
+        const std::size_t at = out.s.size();
+        out.s.resize(at + v.element_bytes);
+        v.element(i, reinterpret_cast<unsigned char*>(&out.s[at]));
+        out.step();
+      }
+      written_ += v.count * v.element_bytes;
+    }
+    out.finish();
+  }
+
+  /// A stream that appends to a string: tinygltf writes the document
+  /// straight into it, not into an ostringstream copied out afterwards.
+  struct append_to : std::streambuf {
+    explicit append_to(std::string& s) : s_(s) {}
+    std::streamsize xsputn(const char* p, std::streamsize n) override {
+      s_.append(p, std::size_t(n));
+      return n;
+    }
+    int_type overflow(int_type c) override {
+      if (c != traits_type::eof()) s_.push_back(traits_type::to_char_type(c));
+      return traits_type::not_eof(c);
+    }
+    std::string& s_;
+  };
+
+  struct view_data {
+    std::size_t offset, count, element_bytes;
+    std::function<void(std::size_t, unsigned char*)> element;
+  };
+  std::vector<view_data> views_;
+  std::size_t size_ = 0, written_ = 0;
 };
 
 }  // namespace
@@ -222,30 +266,28 @@ gltf_layout make_gltf_layout(const mesh& m) {
   return layout;
 }
 
-void encode_gltf_frame(gltf_bytes& out, bool binary, const std::string& path, const mesh& topology,
+void encode_gltf_frame(const byte_sink& put, bool binary, const std::string& path, const mesh& topology,
                        const gltf_layout& layout, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals) {
   builder b;
-  b.bytes().reserve(layout.vertex_count(topology) * (normals.empty() ? 12 : 24) + layout.texcoords.size() * 8 +
-                    layout.triangle_count(topology) * 12 + 64);
-  b.add_mesh(topology, layout, [&](std::uint32_t v) { return positions[v]; }, normals);
+  b.add_mesh(topology, layout, [p = &positions](std::uint32_t v) { return (*p)[v]; }, normals);
   tinygltf::Node node;
   node.name = "posetween";
   node.mesh = 0;
   b.add_scene(node);
-  b.encode(out, binary, path);
+  b.write(put, binary, path);
 }
 
 namespace {
 
 /// Node i's mesh (meshes[i]) and its morph targets.
 void add_animated_mesh(builder& b, const animated_node& a) {
-  b.add_mesh(*a.topology, a.layout, a.local_position, a.topology->normals);
+  b.add_mesh(*a.topology, a.layout, [&a](std::uint32_t v) { return a.local_position(v); }, a.topology->normals);
   tinygltf::Mesh& mesh = b.model.meshes.back();
   if (!a.name.empty()) mesh.name = a.name;
   const std::size_t n = a.layout.vertex_count(*a.topology);
   for (std::size_t t = 0; t < a.morph_targets; ++t) {
     const int target = b.add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,  // min/max required here too
-                                  [&](std::size_t i) { return a.displacement(t, a.layout.mesh_vertex(i)); });
+                                  [&a, t](std::size_t i) { return a.displacement(t, a.layout.mesh_vertex(i)); });
     b.model.meshes.back().primitives[0].targets.push_back({{"POSITION", target}});
     b.model.meshes.back().weights.push_back(0.0);
   }
@@ -275,7 +317,7 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
   }
   for (const double w : a.keys.weights) weights.push_back(float(w));
   const std::size_t n = a.keys.rotations.size();
-  const int tr = b.add_vec3(n, 0, false, [&](std::size_t i) { return a.keys.translations[i]; });
+  const int tr = b.add_vec3(n, 0, false, [&a](std::size_t i) { return a.keys.translations[i]; });
   const int ro = b.add_floats(rotations, TINYGLTF_TYPE_VEC4, 4, false);
   std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
   if (!a.keys.weights.empty())  // the node has morph targets (its displacements, already in the buffer)
@@ -296,17 +338,8 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
 
 }  // namespace
 
-void encode_gltf_animation(gltf_bytes& out, bool binary, const std::string& path, const std::vector<animated_node>& nodes) {
+void encode_gltf_animation(const byte_sink& put, bool binary, const std::string& path, const std::vector<animated_node>& nodes) {
   builder b;
-  // The buffer's size (a few alignment bytes short): grown by appending,
-  // it would pass through twice that at its last reallocation.
-  std::size_t size = 4 * nodes.front().keys.times.size() + 64;
-  for (const auto& a : nodes) {
-    const std::size_t v = a.layout.vertex_count(*a.topology);
-    size += v * (12 * (1 + a.morph_targets) + (a.topology->normals.empty() ? 0 : 12)) + a.layout.texcoords.size() * 8 +
-            a.layout.triangle_count(*a.topology) * 12 + a.keys.times.size() * (12 + 16 + 4 * a.morph_targets) + 64;
-  }
-  b.bytes().reserve(size);
   for (const auto& a : nodes) add_animated_mesh(b, a);
   tinygltf::Scene scene;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -322,7 +355,7 @@ void encode_gltf_animation(gltf_bytes& out, bool binary, const std::string& path
   anim.name = "posetween";
   for (std::size_t i = 0; i < nodes.size(); ++i) add_channels(b, nodes[i], int(i), input, anim);
   b.model.animations.push_back(anim);
-  b.encode(out, binary, path);
+  b.write(put, binary, path);
 }
 
 }  // namespace tween

@@ -12,7 +12,7 @@
 #include <glm/vec2.hpp>
 #include <posetween/quat.hpp>
 
-#include "gltf_file.hpp"
+#include "byte_sink.hpp"
 #include "scene.hpp"
 
 namespace tween {
@@ -37,9 +37,9 @@ struct gltf_layout {
 gltf_layout make_gltf_layout(const mesh& m);
 
 /// A static glTF of one frame of `topology` (its faces; binary: GLB, else
-/// .gltf with the buffer embedded as a data URI). `path` names the file in
-/// errors.
-void encode_gltf_frame(gltf_bytes& out, bool binary, const std::string& path, const mesh& topology,
+/// .gltf with the buffer embedded as a data URI), to `put` in pieces.
+/// `path` names the file in errors.
+void encode_gltf_frame(const byte_sink& put, bool binary, const std::string& path, const mesh& topology,
                        const gltf_layout& layout, const std::vector<vec3d>& positions, const std::vector<vec3d>& normals);
 
 /// The keys of an animated node: one per frame.
@@ -71,8 +71,9 @@ struct animated_node {
 
 /// An animated glTF: one mesh and one node per entry, each node's
 /// translation and rotation (and weights) following its keys with LINEAR
-/// samplers, all sharing one time accessor. `path` names the file in
-/// errors.
-void encode_gltf_animation(gltf_bytes& out, bool binary, const std::string& path, const std::vector<animated_node>& nodes);
+/// samplers, all sharing one time accessor; to `put` in pieces. `path`
+/// names the file in errors.
+void encode_gltf_animation(const byte_sink& put, bool binary, const std::string& path,
+                           const std::vector<animated_node>& nodes);
 
 }  // namespace tween

@@ -12,6 +12,8 @@
 
 #include <posetween/quat.hpp>
 
+#include "gltf_file.hpp"
+
 namespace tween {
 namespace {
 
@@ -226,7 +228,7 @@ bool moves(const std::vector<glm::dmat4>& local, const glm::dmat4& start) {
 
 }  // namespace
 
-void encode_gltf_scene(gltf_bytes& out, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
+void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
                        const scene_motion& motion, const std::string& output_path) {
   document d = load(start_path);
   json& doc = d.doc;
@@ -297,15 +299,14 @@ void encode_gltf_scene(gltf_bytes& out, bool binary, const std::string& start_pa
   doc["buffers"][std::size_t(buffer)]["byteLength"] = data.size();
   if (!binary) doc["buffers"][std::size_t(buffer)]["uri"] = "data:application/octet-stream;base64," + base64(data);
 
-  out.bin.clear();
-  out.tail.clear();
-  out.bin_base64 = false;
   if (!binary) {
-    out.head = doc.dump();
+    put(doc.dump());
     return;
   }
-  out.bin.assign(data.begin(), data.end());
-  frame_glb(output_path, doc.dump(), out.bin.size(), out);
+  const around_buffer a = glb_around(output_path, doc.dump(), data.size());
+  put(a.before);
+  put(data);
+  put(a.after);
 }
 
 }  // namespace tween

@@ -10,7 +10,7 @@
 
 #include <posetween/rigid.hpp>
 
-#include "gltf_file.hpp"
+#include "byte_sink.hpp"
 #include "scene.hpp"
 
 namespace tween {
@@ -25,11 +25,11 @@ struct scene_motion {
 };
 
 /// The bytes of START's document (read again from `start_path`) with the
-/// animation added, to be written at `output_path` (relative URIs are
+/// animation added, to `put`, to be written at `output_path` (relative URIs are
 /// rewritten to resolve from there). Throws io_error naming the file; a
 /// node whose motion has no translation-rotation form in its parent's
 /// frame (a parent with non-uniform scale) is an error naming it.
-void encode_gltf_scene(gltf_bytes& out, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
+void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
                        const scene_motion& motion, const std::string& output_path);
 
 }  // namespace tween

@@ -10,8 +10,9 @@ namespace tween {
 namespace {
 
 struct text {
-  std::string& s;
+  byte_stream& out;
   number_format nf;
+  std::string& s = out.s;
   void num(double v) {
     char buf[40];
     std::to_chars_result r;
@@ -28,6 +29,10 @@ struct text {
   }
   void put(const char* c) { s.append(c); }
   void put(char c) { s.push_back(c); }
+  void end_line() {
+    s.push_back('\n');
+    out.step();
+  }
 };
 
 template <class V> void put_bytes(std::string& s, V v) {
@@ -39,15 +44,15 @@ template <class V> void put_bytes(std::string& s, V v) {
 void encode_obj(text& o, const mesh& topo, const std::vector<vec3d>& pos, const std::vector<vec3d>& nrm) {
   o.put("# posetween frame\n");
   for (const auto& p : pos) {
-    o.put("v "); o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.put('\n');
+    o.put("v "); o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.end_line();
   }
   const bool seams = !topo.corner_texcoords.empty();
   // With UV seams, one 'vt' per face corner; else one per vertex.
   for (const auto& t : seams ? topo.corner_texcoords : topo.texcoords) {
-    o.put("vt "); o.num(t.x); o.put(' '); o.num(t.y); o.put('\n');
+    o.put("vt "); o.num(t.x); o.put(' '); o.num(t.y); o.end_line();
   }
   for (const auto& n : nrm) {
-    o.put("vn "); o.num(n.x); o.put(' '); o.num(n.y); o.put(' '); o.num(n.z); o.put('\n');
+    o.put("vn "); o.num(n.x); o.put(' '); o.num(n.y); o.put(' '); o.num(n.z); o.end_line();
   }
   const bool vt = !topo.texcoords.empty() || seams, vn = !nrm.empty();
   std::size_t k = 0;
@@ -63,7 +68,7 @@ void encode_obj(text& o, const mesh& topo, const std::vector<vec3d>& pos, const 
         if (vn) { o.put('/'); o.integer(i); }
       }
     }
-    o.put('\n');
+    o.end_line();
   }
 }
 
@@ -71,17 +76,18 @@ void encode_off(text& o, const mesh& topo, const std::vector<vec3d>& pos) {
   o.put("OFF\n");
   o.integer(pos.size()); o.put(' '); o.integer(topo.face_sizes.size()); o.put(" 0\n");
   for (const auto& p : pos) {
-    o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.put('\n');
+    o.num(p.x); o.put(' '); o.num(p.y); o.put(' '); o.num(p.z); o.end_line();
   }
   std::size_t k = 0;
   for (const std::uint32_t size : topo.face_sizes) {
     o.integer(size);
     for (std::uint32_t j = 0; j < size; ++j, ++k) { o.put(' '); o.integer(topo.face_indices[k]); }
-    o.put('\n');
+    o.end_line();
   }
 }
 
-void encode_ply(std::string& s, const mesh& topo, const std::vector<vec3d>& pos, const std::vector<vec3d>& nrm) {
+void encode_ply(byte_stream& out, const mesh& topo, const std::vector<vec3d>& pos, const std::vector<vec3d>& nrm) {
+  std::string& s = out.s;
   const bool vt = !topo.texcoords.empty(), vn = !nrm.empty();
   s += "ply\nformat binary_little_endian 1.0\ncomment posetween frame\nelement vertex ";
   s += std::to_string(pos.size());
@@ -94,13 +100,16 @@ void encode_ply(std::string& s, const mesh& topo, const std::vector<vec3d>& pos,
       !topo.face_sizes.empty() && *std::max_element(topo.face_sizes.begin(), topo.face_sizes.end()) > 255;
   s += wide_counts ? "property list uint int vertex_indices\nend_header\n"
                    : "property list uchar int vertex_indices\nend_header\n";
-  // The exact size: appending would grow the string to twice what it needs.
-  s.reserve(s.size() + pos.size() * 4 * (3 + (vn ? 3 : 0) + (vt ? 2 : 0)) +
-            topo.face_sizes.size() * (wide_counts ? 4 : 1) + topo.face_indices.size() * 4);
+  // The exact size (or a piece's): appending would grow the string to
+  // twice what it needs.
+  s.reserve(std::min(s.size() + pos.size() * 4 * (3 + (vn ? 3 : 0) + (vt ? 2 : 0)) +
+                         topo.face_sizes.size() * (wide_counts ? 4 : 1) + topo.face_indices.size() * 4,
+                     std::size_t(5) << 20));
   for (std::size_t i = 0; i < pos.size(); ++i) {
     put_bytes(s, float(pos[i].x)); put_bytes(s, float(pos[i].y)); put_bytes(s, float(pos[i].z));
     if (vn) { put_bytes(s, float(nrm[i].x)); put_bytes(s, float(nrm[i].y)); put_bytes(s, float(nrm[i].z)); }
     if (vt) { put_bytes(s, float(topo.texcoords[i].x)); put_bytes(s, float(topo.texcoords[i].y)); }
+    out.step();
   }
   std::size_t k = 0;
   for (const std::uint32_t size : topo.face_sizes) {
@@ -109,10 +118,12 @@ void encode_ply(std::string& s, const mesh& topo, const std::vector<vec3d>& pos,
     else
       put_bytes(s, std::uint8_t(size));
     for (std::uint32_t j = 0; j < size; ++j, ++k) put_bytes(s, std::int32_t(topo.face_indices[k]));
+    out.step();
   }
 }
 
-void encode_stl(std::string& s, const mesh& topo, const std::vector<vec3d>& pos) {
+void encode_stl(byte_stream& out, const mesh& topo, const std::vector<vec3d>& pos) {
+  std::string& s = out.s;
   std::uint32_t triangles = 0;
   for (const std::uint32_t size : topo.face_sizes) triangles += size >= 3 ? size - 2 : 0;
   std::string header = "posetween frame (binary STL)";
@@ -128,23 +139,23 @@ void encode_stl(std::string& s, const mesh& topo, const std::vector<vec3d>& pos)
       put_bytes(s, float(v.x)); put_bytes(s, float(v.y)); put_bytes(s, float(v.z));
     }
     put_bytes(s, std::uint16_t(0));
+    out.step();
   });
 }
 
 }  // namespace
 
-void encode_mesh(std::string& out, mesh_format format, const mesh& topology,
-                 const std::vector<vec3d>& positions, const std::vector<vec3d>& normals,
-                 number_format numbers) {
-  out.clear();
+void encode_mesh(byte_stream& out, mesh_format format, const mesh& topology, const std::vector<vec3d>& positions,
+                 const std::vector<vec3d>& normals, number_format numbers) {
   text t{out, numbers};
   switch (format) {
     case mesh_format::obj: encode_obj(t, topology, positions, normals); break;
     case mesh_format::off: encode_off(t, topology, positions); break;
     case mesh_format::ply: encode_ply(out, topology, positions, normals); break;
     case mesh_format::stl: encode_stl(out, topology, positions); break;
-    default: throw std::logic_error("encode_mesh: glTF goes through gltf_io");
+    default: throw std::logic_error("encode_mesh: glTF goes through encode_gltf");
   }
+  out.finish();
 }
 
 }  // namespace tween

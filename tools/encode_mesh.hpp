@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "byte_sink.hpp"
 #include "formats.hpp"
 #include "scene.hpp"
 
@@ -18,12 +19,17 @@ struct number_format {
 
 /// The bytes of one frame in `format` (obj, off, ply or stl), with the
 /// topology and attributes of `topology` and the given positions and
-/// normals (normals may be empty). OBJ: positions, one 'vt' per vertex (per
-/// corner with seams), normals, faces; OFF: positions and faces; PLY: binary
-/// little-endian float positions, normals and u v; STL: binary, polygons
-/// fan-triangulated.
-void encode_mesh(std::string& out, mesh_format format, const mesh& topology,
-                 const std::vector<vec3d>& positions, const std::vector<vec3d>& normals,
-                 number_format numbers);
+/// normals (normals may be empty), into `out` (finished). OBJ: positions,
+/// one 'vt' per vertex (per corner with seams), normals, faces; OFF:
+/// positions and faces; PLY: binary little-endian float positions, normals
+/// and u v; STL: binary, polygons fan-triangulated.
+void encode_mesh(byte_stream& out, mesh_format format, const mesh& topology, const std::vector<vec3d>& positions,
+                 const std::vector<vec3d>& normals, number_format numbers);
+/// The same, whole, in `out`.
+inline void encode_mesh(std::string& out, mesh_format format, const mesh& topology, const std::vector<vec3d>& positions,
+                        const std::vector<vec3d>& normals, number_format numbers) {
+  byte_stream s(out, nullptr);
+  encode_mesh(s, format, topology, positions, normals, numbers);
+}
 
 }  // namespace tween

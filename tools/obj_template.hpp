@@ -26,22 +26,24 @@ class obj_template {
   /// The frame's bytes: START's lines with these positions, and START's
   /// normals turned by `rotation_of(vertex)`.
   template <class F>
-  void encode(std::string& out, const std::vector<vec3d>& positions, F&& rotation_of, number_format numbers) const {
-    out.clear();
+  void encode(byte_stream& out, const std::vector<vec3d>& positions, F&& rotation_of, number_format numbers) const {
+    std::string& s = out.s;
     std::size_t v = 0, n = 0;
     for (const line& l : lines_) {
       if (l.what == kind::vertex) {
-        put("v ", positions[v++], numbers, out);
-        out += l.text;
+        put("v ", positions[v++], numbers, s);
+        s += l.text;
       } else if (l.what == kind::normal) {
         const vec3d d = normal_vertex_[n] < 0 ? normals_[n] : rotation_of(std::uint32_t(normal_vertex_[n])) * normals_[n];
-        put("vn ", d, numbers, out);
+        put("vn ", d, numbers, s);
         ++n;
       } else {
-        out += l.text;
+        s += l.text;
       }
-      out += '\n';
+      s += '\n';
+      out.step();
     }
+    out.finish();
   }
 
  private:

@@ -135,11 +135,18 @@ void output_set::plan(const std::vector<std::string>& finals) {
 }
 
 void output_set::write_with(std::size_t i, const std::function<void(const sink& put)>& produce) {
-  std::shared_lock lock(gate());
+  // The gate is held for each file operation, not for the whole file: the
+  // pieces are made between them (a frame of ten million vertices takes
+  // seconds to encode), and an emergency exit waits for one piece's write
+  // at most (then this thread waits at the gate until the process ends).
   entry& e = entries_[i];
-  const int fd = ::open(e.temp_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw io_error(e.final_path + ": cannot create: " + reason(errno));
-  e.written = true;  // from here on a rollback removes it
+  int fd = -1;
+  {
+    std::shared_lock lock(gate());
+    fd = ::open(e.temp_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw io_error(e.final_path + ": cannot create: " + reason(errno));
+    e.written = true;  // from here on a rollback removes it
+  }
   struct closer {
     int fd;
     ~closer() {
@@ -147,6 +154,7 @@ void output_set::write_with(std::size_t i, const std::function<void(const sink& 
     }
   } file{fd};
   produce([&](std::string_view bytes) {
+    std::shared_lock lock(gate());
     const char* p = bytes.data();
     std::size_t left = bytes.size();
     while (left > 0) {
@@ -159,6 +167,7 @@ void output_set::write_with(std::size_t i, const std::function<void(const sink& 
       left -= std::size_t(n);
     }
   });
+  std::shared_lock lock(gate());
   file.fd = -1;
   if (::close(fd) != 0) throw io_error(e.final_path + ": write failed: " + reason(errno));
 }

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "byte_sink.hpp"
 #include "errors.hpp"
 
 namespace tween {
@@ -50,7 +51,7 @@ class output_set {
   /// for each piece in turn (so that a large file need not be held whole).
   /// Thread-safe for distinct i. Throws io_error naming the final path and
   /// the reason (disk full, ...).
-  using sink = std::function<void(std::string_view)>;
+  using sink = byte_sink;
   void write_with(std::size_t i, const std::function<void(const sink& put)>& produce);
   void write(std::size_t i, const std::vector<std::string_view>& pieces);
   void write(std::size_t i, const std::string& bytes) { write(i, std::vector<std::string_view>{bytes}); }
@@ -65,7 +66,7 @@ class output_set {
   static bool any_planned();
   /// Rolls back every live set that has not committed and stops every set
   /// from touching a file again; for a process about to _exit. Waits for
-  /// the file operations under way (one frame's write each).
+  /// the file operations under way (one write of a piece of a file each).
   static void abandon_all() noexcept;
 
  private:

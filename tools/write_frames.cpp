@@ -65,20 +65,20 @@ void write_scene_animation(const motion_plan& plan, const scene& start, const st
       for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
     }
   }
-  gltf_bytes bytes;
-  encode_gltf_scene(bytes, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
+  outputs.write_with(0, [&](const byte_sink& put) {
+    encode_gltf_scene(put, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
+  });
   if (interrupted) throw interrupted_error("interrupted");
-  write_gltf(outputs, 0, bytes);
 }
 
 void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
                      const std::atomic<bool>& interrupted) {
   std::vector<animated_node> nodes;
   for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
-  gltf_bytes bytes;
-  encode_gltf_animation(bytes, spec.format == mesh_format::glb, spec.path, nodes);
+  outputs.write_with(0, [&](const byte_sink& put) {
+    encode_gltf_animation(put, spec.format == mesh_format::glb, spec.path, nodes);
+  });
   if (interrupted) throw interrupted_error("interrupted");
-  write_gltf(outputs, 0, bytes);
 }
 
 /// Frames in parallel: each worker owns its buffers, so memory does not
@@ -125,7 +125,6 @@ class sequence_writer {
     std::vector<vec3d> pos, nrm;
     std::vector<posetween::mat3<double>> rotations;
     std::string bytes;
-    gltf_bytes gltf;
     for (;;) {
       const long i = next_++;
       if (i >= count_ || failed_ || interrupted_) return;
@@ -136,15 +135,20 @@ class sequence_writer {
           for (std::size_t b = 0; b < plan_.bodies().size(); ++b)
             rotations.push_back(plan_.pose(b, spec_.first + i).rotation.matrix());
           const auto& owner = plan_.vertex_bodies();
-          template_->encode(bytes, pos, [&](std::uint32_t v) { return rotations[owner[v]]; }, spec_.numbers);
-          outputs_.write(std::size_t(i), bytes);
+          outputs_.write_with(std::size_t(i), [&](const byte_sink& put) {
+            byte_stream out(bytes, &put);
+            template_->encode(out, pos, [&](std::uint32_t v) { return rotations[owner[v]]; }, spec_.numbers);
+          });
         } else if (is_gltf(spec_.format)) {
-          encode_gltf_frame(gltf, spec_.format == mesh_format::glb, outputs_.final_path(std::size_t(i)), start_, layout_,
-                            pos, nrm);
-          write_gltf(outputs_, std::size_t(i), gltf);
+          outputs_.write_with(std::size_t(i), [&](const byte_sink& put) {
+            encode_gltf_frame(put, spec_.format == mesh_format::glb, outputs_.final_path(std::size_t(i)), start_,
+                              layout_, pos, nrm);
+          });
         } else {
-          encode_mesh(bytes, spec_.format, start_, pos, nrm, spec_.numbers);
-          outputs_.write(std::size_t(i), bytes);
+          outputs_.write_with(std::size_t(i), [&](const byte_sink& put) {
+            byte_stream out(bytes, &put);
+            encode_mesh(out, spec_.format, start_, pos, nrm, spec_.numbers);
+          });
         }
         ++done_;
       } catch (const std::exception& e) {

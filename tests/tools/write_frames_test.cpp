@@ -7,7 +7,6 @@
 
 #include "encode_mesh.hpp"
 #include "gltf_file.hpp"
-#include "output_files.hpp"
 #include "stage_util.hpp"
 #include "write_frames.hpp"
 
@@ -97,36 +96,33 @@ TEST_CASE("write_frames: an interrupt leaves nothing behind", "[stages][write]")
 }
 
 TEST_CASE("gltf_file: the GLB container, byte by byte, and its 4 GiB limit", "[stages][write]") {
-  gltf_bytes out;
-  out.bin = {1, 2, 3, 4, 5};
-  frame_glb("a.glb", "{\"a\":1}", out.bin.size(), out);  // 7 bytes of JSON: one space of padding
+  around_buffer out = glb_around("a.glb", "{\"a\":1}", 5);  // 7 bytes of JSON: one space of padding
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
-    for (int b = 0; b < 4; ++b) v |= std::uint32_t(static_cast<unsigned char>(out.head[at + std::size_t(b)])) << (8 * b);
+    for (int b = 0; b < 4; ++b) v |= std::uint32_t(static_cast<unsigned char>(out.before[at + std::size_t(b)])) << (8 * b);
     return v;
   };
-  REQUIRE(out.head.size() == 12 + 8 + 8 + 8);
-  CHECK(out.head.substr(0, 4) == "glTF");
+  REQUIRE(out.before.size() == 12 + 8 + 8 + 8);
+  CHECK(out.before.substr(0, 4) == "glTF");
   CHECK(u32(4) == 2);
   CHECK(u32(8) == 12 + 8 + 8 + 8 + 5 + 3);  // the whole file, BIN padded to 8
   CHECK(u32(12) == 8);
-  CHECK(out.head.substr(16, 4) == "JSON");
-  CHECK(out.head.substr(20, 8) == "{\"a\":1} ");
+  CHECK(out.before.substr(16, 4) == "JSON");
+  CHECK(out.before.substr(20, 8) == "{\"a\":1} ");
   CHECK(u32(28) == 8);
-  CHECK(out.head.substr(32, 4) == std::string("BIN\0", 4));
-  CHECK(out.tail == std::string(3, '\0'));
-  CHECK_FALSE(out.bin_base64);
-  frame_glb("b.glb", "{}  ", 0, out);  // no data: no BIN chunk
-  CHECK(out.head.size() == 24);
+  CHECK(out.before.substr(32, 4) == std::string("BIN\0", 4));
+  CHECK(out.after == std::string(3, '\0'));
+  out = glb_around("b.glb", "{}  ", 0);  // no data: no BIN chunk
+  CHECK(out.before.size() == 24);
   CHECK(u32(8) == 24);
-  CHECK(out.tail.empty());
+  CHECK(out.after.empty());
   // 4 GiB, GLB's limit, counted before anything is written.
-  CHECK_THROWS_WITH(frame_glb("big.glb", "{}  ", std::size_t(0xFFFFFFFFu) - 31, out),
+  CHECK_THROWS_WITH(glb_around("big.glb", "{}  ", std::size_t(0xFFFFFFFFu) - 31),
                     Catch::Contains("big.glb: the GLB would take 4294967296 bytes, past the format's 4 GiB limit"));
-  CHECK_NOTHROW(frame_glb("fits.glb", "{}  ", std::size_t(0xFFFFFFFFu) - 35, out));
+  CHECK_NOTHROW(glb_around("fits.glb", "{}  ", std::size_t(0xFFFFFFFFu) - 35));
 }
 
-TEST_CASE("gltf_file: a data URI's base64 written in pieces is RFC 4648's", "[stages][write]") {
+TEST_CASE("gltf_file: base64 written in pieces is RFC 4648's of the whole", "[stages][write]") {
   // RFC 4648, section 10.
   CHECK(base64("") == "");
   CHECK(base64("f") == "Zg==");
@@ -135,20 +131,28 @@ TEST_CASE("gltf_file: a data URI's base64 written in pieces is RFC 4648's", "[st
   CHECK(base64("foob") == "Zm9vYg==");
   CHECK(base64("fooba") == "Zm9vYmE=");
   CHECK(base64("foobar") == "Zm9vYmFy");
-  gltf_bytes out;
-  CHECK_THROWS_WITH(frame_gltf_data_uri("a.gltf", "{\"buffers\":[{}]}", out), Catch::Contains("a.gltf: the glTF document has no data URI"));
-  frame_gltf_data_uri("a.gltf", "{\"uri\":\"data:application/octet-stream;base64,\"}\n", out);
-  CHECK(out.head == "{\"uri\":\"data:application/octet-stream;base64,");
-  CHECK(out.tail == "\"}\n");
-  // Past the 3 MiB a piece is encoded in, and not a multiple of 3: the
-  // file holds the base64 of the whole.
-  stage_test::temp_dir d;
+  CHECK_THROWS_WITH(data_uri_around("a.gltf", "{\"buffers\":[{}]}"), Catch::Contains("a.gltf: the glTF document has no data URI"));
+  const around_buffer a = data_uri_around("a.gltf", "{\"uri\":\"data:application/octet-stream;base64,\"}\n");
+  CHECK(a.before == "{\"uri\":\"data:application/octet-stream;base64,");
+  CHECK(a.after == "\"}\n");
+  // Pieces of 1, 2, 4, 5 ... bytes, and one past the 3 MiB the stream
+  // encodes at a time, and not a multiple of 3: the text is the whole's.
   std::string bytes(7 * 1024 * 1024 + 2, '\0');
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = char((i * 2654435761u) >> 13);
-  out.bin.assign(bytes.begin(), bytes.end());
-  output_set outputs({});
-  outputs.plan({d / "x.gltf"});
-  write_gltf(outputs, 0, out);
-  outputs.commit();
-  CHECK(slurp(d / "x.gltf") == out.head + base64(bytes) + out.tail);
+  std::string text;
+  std::size_t calls = 0, largest = 0;
+  const byte_sink put = [&](std::string_view piece) {
+    text += piece;
+    ++calls;
+    largest = std::max(largest, piece.size());
+  };
+  base64_stream b64(put);
+  std::size_t at = 0;
+  for (std::size_t n = 1; at < 40; at += n, ++n) b64.write(std::string_view(bytes).substr(at, n));
+  b64.write(std::string_view(bytes).substr(at, 5 << 20));
+  b64.write(std::string_view(bytes).substr(at + (5 << 20)));
+  b64.finish();
+  CHECK(text == base64(bytes));
+  CHECK(calls >= 2);  // handed on in pieces of at most 8 MiB, never whole
+  CHECK(largest < std::size_t(8) << 20);
 }
