@@ -107,8 +107,9 @@ class builder {
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     const std::size_t n = layout.vertex_count(topology);
     const gltf_layout* l = &layout;
-    prim.attributes["POSITION"] = add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,
-                                           [l, position = std::move(position)](std::size_t i) { return position(l->mesh_vertex(i)); });
+    prim.attributes["POSITION"] =
+        add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,
+                 [l, position = std::move(position)](std::size_t i) { return position(l->mesh_vertex(i)); });
     // glTF requires unit normals: write them only if all can be normalised.
     bool unit = !normals.empty();
     for (std::size_t i = 0; unit && i < normals.size(); ++i) {
@@ -132,13 +133,14 @@ class builder {
       // corner k, the next triangle's second corner j.
       const std::vector<std::uint32_t>* sizes = &topology.face_sizes;
       const std::vector<std::uint32_t>* indices = layout.corners.empty() ? &topology.face_indices : &layout.corners;
-      prim.indices = add_with<std::uint32_t>(
-          triangles, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
-          false, [sizes, indices, f = std::size_t(0), k = std::size_t(0), j = std::uint32_t(1)](std::size_t, std::uint32_t* out) mutable {
-            while (j + 1 >= (*sizes)[f]) k += (*sizes)[f++], j = 1;
-            out[0] = (*indices)[k], out[1] = (*indices)[k + j], out[2] = (*indices)[k + j + 1];
-            ++j;
-          });
+      auto next = [sizes, indices, f = std::size_t(0), k = std::size_t(0), j = std::uint32_t(1)](
+                      std::size_t, std::uint32_t* out) mutable {
+        while (j + 1 >= (*sizes)[f]) k += (*sizes)[f++], j = 1;
+        out[0] = (*indices)[k], out[1] = (*indices)[k + j], out[2] = (*indices)[k + j + 1];
+        ++j;
+      };
+      prim.indices = add_with<std::uint32_t>(triangles, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                             TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false, std::move(next));
       model.accessors.back().count = 3 * triangles;  // an element above is a triangle; glTF counts indices
     } else {
       prim.mode = TINYGLTF_MODE_POINTS;  // a point cloud stays a point cloud
@@ -288,8 +290,8 @@ void add_animated_mesh(builder& b, const animated_node& a) {
   for (std::size_t t = 0; t < a.morph_targets; ++t) {
     const int target = b.add_vec3(n, TINYGLTF_TARGET_ARRAY_BUFFER, true,  // min/max required here too
                                   [&a, t](std::size_t i) { return a.displacement(t, a.layout.mesh_vertex(i)); });
-    b.model.meshes.back().primitives[0].targets.push_back({{"POSITION", target}});
-    b.model.meshes.back().weights.push_back(0.0);
+    mesh.primitives[0].targets.push_back({{"POSITION", target}});
+    mesh.weights.push_back(0.0);
   }
 }
 
@@ -320,7 +322,7 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
   const int tr = b.add_vec3(n, 0, false, [&a](std::size_t i) { return a.keys.translations[i]; });
   const int ro = b.add_floats(rotations, TINYGLTF_TYPE_VEC4, 4, false);
   std::vector<std::pair<int, const char*>> channels{{tr, "translation"}, {ro, "rotation"}};
-  if (!a.keys.weights.empty())  // the node has morph targets (its displacements, already in the buffer)
+  if (!a.keys.weights.empty())  // the node has morph targets
     channels.emplace_back(b.add_floats(weights, TINYGLTF_TYPE_SCALAR, 1, false), "weights");
   for (const auto& [output, target] : channels) {
     tinygltf::AnimationSampler s;
@@ -338,7 +340,8 @@ void add_channels(builder& b, const animated_node& a, int node, int input, tinyg
 
 }  // namespace
 
-void encode_gltf_animation(const byte_sink& put, bool binary, const std::string& path, const std::vector<animated_node>& nodes) {
+void encode_gltf_animation(const byte_sink& put, bool binary, const std::string& path,
+                           const std::vector<animated_node>& nodes) {
   builder b;
   for (const auto& a : nodes) add_animated_mesh(b, a);
   tinygltf::Scene scene;

@@ -97,10 +97,11 @@ class sequence_writer {
   }
 
   void run() {
-    // A writer holds one frame's vertices and its encoded bytes (about 60
-    // bytes a vertex): past 4 million vertices, one writer unless --threads
-    // says otherwise (such frames are bound by the disk anyway), so that
-    // the peak stays near the mesh's own size.
+    // A writer holds one frame's vertices (24 bytes a vertex, 48 with
+    // normals; its bytes go to the file in pieces): past 4 million
+    // vertices, one writer unless --threads says otherwise (such frames are
+    // bound by the disk anyway), so that the peak stays near the mesh's
+    // own size.
     const bool large = start_.positions.size() > 4000000;
     const unsigned hw = large ? 1u : std::max(1u, std::thread::hardware_concurrency());
     const unsigned workers = unsigned(std::min<long>(spec_.threads ? spec_.threads : hw, count_));
