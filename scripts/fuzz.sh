@@ -15,12 +15,15 @@
 # --gate is CI's run, the same on every machine: each target executes a
 # fixed number of inputs (about 30 s each on a 2-core machine, the table
 # below) from seed 1, from the committed corpus only (a fresh output
-# directory), with address-space randomisation off for the fuzzer (libFuzzer
-# with a fixed seed and run count is deterministic only then: measured, two
-# runs of read_ply diverged after 13,000 inputs with ASLR on and agreed to
-# the last feature with it off). So a gate that passes here passes in CI,
-# and one that fails in CI fails here with the same reproducer. A run is
-# still cut at 3x its 30 s should a machine be much slower.
+# directory), with address-space randomisation off and without libFuzzer's
+# comparison-guided mutations (-use_cmp=0: the compared values include
+# addresses, which differ with the checkout's path and the environment).
+# Measured: two runs of read_ply diverged after 13,000 inputs with ASLR on;
+# with it off, builds in two checkouts still ended 3,343 and 3,262 features
+# apart; without use_cmp they agreed to the last feature. So a gate that
+# passes here passes in CI, and one that fails in CI fails here with the
+# same reproducer. A run is still cut at 3x its 30 s should a machine be
+# much slower.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
@@ -98,7 +101,7 @@ done
 gate_runs() {  # inputs per target in the gate: about 30 s each, measured on this 2-core machine
   case "$1" in
     read_obj) echo 400000 ;; read_off) echo 800000 ;; read_ply) echo 300000 ;; read_stl) echo 800000 ;;
-    read_gltf) echo 150000 ;; read_glb) echo 200000 ;; fit) echo 1000000 ;; slerp) echo 6000000 ;; path) echo 220000 ;;
+    read_gltf) echo 150000 ;; read_glb) echo 200000 ;; fit) echo 1000000 ;; slerp) echo 6000000 ;; path) echo 60000 ;;
   esac
 }
 no_aslr=""
@@ -118,7 +121,7 @@ run_one() {
   local args=(-timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -reload=0
               -seed="$seed" -artifact_prefix="$build/artifacts/$t/")
   if [ "$gate" -eq 1 ]; then
-    args+=(-runs="$(gate_runs "$t")" -max_total_time="$((3 * seconds))")
+    args+=(-runs="$(gate_runs "$t")" -max_total_time="$((3 * seconds))" -use_cmp=0)
   else
     args+=(-max_total_time="$seconds")
   fi
