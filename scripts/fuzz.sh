@@ -20,7 +20,8 @@
 # addresses, which differ with the checkout's path and the environment).
 # Measured: two runs of read_ply diverged after 13,000 inputs with ASLR on;
 # with it off, builds in two checkouts still ended 3,343 and 3,262 features
-# apart; without use_cmp they agreed to the last feature. So a gate that
+# apart; without use_cmp they agreed to the last feature (and run_one
+# below starts each fuzzer alike: minimal environment, relative paths). So a gate that
 # passes here passes in CI, and one that fails in CI fails here with the
 # same reproducer. A run is still cut at 3x its 30 s should a machine be
 # much slower.
@@ -68,10 +69,10 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
       -DPOSETWEEN_BUILD_TESTS=OFF -DPOSETWEEN_BUILD_EXAMPLES=OFF -DPOSETWEEN_INSTALL=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") >/dev/null
 
-dict_of() {
+dict_of() {  # the target's dictionary in fuzz/dict, if it has one
   case "$1" in
-    read_gltf|read_glb) echo "$root/fuzz/dict/gltf.dict" ;;
-    read_*) echo "$root/fuzz/dict/${1#read_}.dict" ;;
+    read_gltf|read_glb) echo "gltf.dict" ;;
+    read_*) echo "${1#read_}.dict" ;;
     *) echo "" ;;
   esac
 }
@@ -113,25 +114,33 @@ if [ "$gate" -eq 1 ]; then
   fi
 fi
 run_one() {
-  local t="$1" dict out
+  # The fuzzer runs in $build with paths relative to it, and in the gate
+  # with a minimal environment: argv and the environment sit at the top of
+  # the stack, and libFuzzer's stack-depth features see where the stack
+  # starts (measured: a 3,000-byte variable in the environment turned
+  # slerp's 432 features into 434). So the gate's process starts the same
+  # in any checkout.
+  local t="$1" dict out r=../..
   dict="$(dict_of "$t")"
-  out="$build/work/$t"
-  [ "$gate" -eq 1 ] && { out="$build/gate/$t"; rm -rf "$out"; }
-  mkdir -p "$out" "$build/artifacts/$t"
+  out="work/$t"
+  [ "$gate" -eq 1 ] && { out="gate/$t"; rm -rf "${build:?}/$out"; }
+  mkdir -p "$build/$out" "$build/artifacts/$t"
   local args=(-timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -reload=0
-              -seed="$seed" -artifact_prefix="$build/artifacts/$t/")
+              -seed="$seed" -artifact_prefix="artifacts/$t/")
+  local env_cmd=()
   if [ "$gate" -eq 1 ]; then
     args+=(-runs="$(gate_runs "$t")" -max_total_time="$((3 * seconds))" -use_cmp=0)
+    env_cmd=(env -i PATH=/usr/bin:/bin ASAN_OPTIONS="$ASAN_OPTIONS" UBSAN_OPTIONS="$UBSAN_OPTIONS")
   else
     args+=(-max_total_time="$seconds")
   fi
-  [ -n "$dict" ] && args+=(-dict="$dict")
+  [ -n "$dict" ] && args+=(-dict="$r/fuzz/dict/$dict")
   local seeds=("$out")
-  [ -d "$root/fuzz/corpus/$t" ] && seeds+=("$root/fuzz/corpus/$t")
-  [ -d "$root/fuzz/regressions/$t" ] && seeds+=("$root/fuzz/regressions/$t")
+  [ -d "$root/fuzz/corpus/$t" ] && seeds+=("$r/fuzz/corpus/$t")
+  [ -d "$root/fuzz/regressions/$t" ] && seeds+=("$r/fuzz/regressions/$t")
   local t0=$SECONDS
   # shellcheck disable=SC2086  # no_aslr is empty or three words
-  if $no_aslr "$build/fuzz/fuzz_$t" "${args[@]}" "${seeds[@]}" >"$build/logs/$t.log" 2>&1; then
+  if (cd "$build" && "${env_cmd[@]}" $no_aslr "./fuzz/fuzz_$t" "${args[@]}" "${seeds[@]}") >"$build/logs/$t.log" 2>&1; then
     local execs cov ft
     execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/logs/$t.log" | grep -o '[0-9]*$' || true)"
     cov="$(grep -o 'cov: [0-9]*' "$build/logs/$t.log" | tail -n1 | grep -o '[0-9]*' || true)"
@@ -140,7 +149,8 @@ run_one() {
   else
     local repro
     repro="$(grep -o "Test unit written to .*" "$build/logs/$t.log" | tail -n1 | sed 's/Test unit written to //' || true)"
-    echo "fuzz.sh: $t: FINDING; reproducer: ${repro:-see the log}; log: $build/logs/$t.log" >&2
+    [ -n "$repro" ] && repro="$build/$repro" || repro="see the log"
+    echo "fuzz.sh: $t: FINDING; reproducer: $repro; log: $build/logs/$t.log" >&2
     grep -E "ERROR|FUZZ_CHECK|SUMMARY|runtime error" "$build/logs/$t.log" | head -5 >&2
     return 1
   fi
