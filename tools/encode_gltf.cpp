@@ -37,20 +37,36 @@ class builder {
     model.buffers.emplace_back();
   }
 
-  /// A new buffer view (4-byte aligned) and accessor of `count` elements of
-  /// `width` components of type C: fill(i, out) writes element i's
-  /// components, when the file is written, for i = 0, 1, ... in turn (and
-  /// once more before, for the bounds, so a fill with bounds must not keep
-  /// state). Fill is kept (moved) until then, with whatever it refers to.
-  template <class C, class Fill>
-  int add_with(std::size_t count, int width, int component, int type, int target, bool with_bounds, Fill fill) {
+  /// A new buffer view (4-byte aligned) of `bytes` bytes, which
+  /// write(out) appends to `out` when the file is written (calling
+  /// out.step() as it goes), and an accessor of `count` elements over it.
+  /// The writer is kept until then, with whatever it refers to.
+  int add_view(std::size_t bytes, int component, int type, std::size_t count, int target,
+               std::function<void(byte_stream&)> write, tinygltf::Accessor a = {}) {
     size_ += (4 - size_ % 4) % 4;
     tinygltf::BufferView view;
     view.buffer = 0;
     view.byteOffset = size_;
-    view.byteLength = count * std::size_t(width) * sizeof(C);
+    view.byteLength = bytes;
     view.target = target;
-    size_ += view.byteLength;
+    size_ += bytes;
+    views_.push_back({view.byteOffset, bytes, std::move(write)});
+    model.bufferViews.push_back(view);
+    a.bufferView = int(model.bufferViews.size() - 1);
+    a.byteOffset = 0;
+    a.componentType = component;
+    a.type = type;
+    a.count = count;
+    model.accessors.push_back(a);
+    return int(model.accessors.size() - 1);
+  }
+
+  /// A view and accessor of `count` elements of `width` components of type
+  /// C: fill(i, out) writes element i's components, for i = 0, 1, ... in
+  /// turn when the file is written, and once more before for the bounds
+  /// (with_bounds: the accessor's min and max, of the values as stored).
+  template <class C, class Fill>
+  int add_with(std::size_t count, int width, int component, int type, int target, bool with_bounds, Fill fill) {
     tinygltf::Accessor a;
     if (with_bounds) {
       a.minValues.assign(std::size_t(width), std::numeric_limits<double>::infinity());
@@ -64,20 +80,17 @@ class builder {
         }
       }
     }
-    views_.push_back({view.byteOffset, count, std::size_t(width) * sizeof(C),
-                      [fill = std::move(fill), width](std::size_t i, unsigned char* out) mutable {
-                        C element[4];
+    const std::size_t size = std::size_t(width) * sizeof(C);
+    return add_view(count * size, component, type, count, target,
+                    [fill = std::move(fill), count, size](byte_stream& out) {
+                      C element[4];
+                      for (std::size_t i = 0; i < count; ++i) {
                         fill(i, element);
-                        std::memcpy(out, element, std::size_t(width) * sizeof(C));
-                      }});
-    model.bufferViews.push_back(view);
-    a.bufferView = int(model.bufferViews.size() - 1);
-    a.byteOffset = 0;
-    a.componentType = component;
-    a.type = type;
-    a.count = count;
-    model.accessors.push_back(a);
-    return int(model.accessors.size() - 1);
+                        out.s.append(reinterpret_cast<const char*>(element), size);
+                        out.step();
+                      }
+                    },
+                    std::move(a));
   }
 
   /// Vectors as float VEC3s: v(i) gives element i.
@@ -127,21 +140,20 @@ class builder {
                           TINYGLTF_TARGET_ARRAY_BUFFER, false, [l](std::size_t i, float* out) {
                             out[0] = float(l->texcoords[i].x), out[1] = float(l->texcoords[i].y);
                           });
-    const std::size_t triangles = layout.triangle_count(topology);
+    const std::size_t triangles = triangle_count(topology);
     if (triangles > 0) {
-      // The fan triangles in face order, made in turn: face f, its first
-      // corner k, the next triangle's second corner j.
+      // The fan triangles over glTF vertices: the layout's corners with
+      // seams, else the mesh's own face indices.
       const std::vector<std::uint32_t>* sizes = &topology.face_sizes;
       const std::vector<std::uint32_t>* indices = layout.corners.empty() ? &topology.face_indices : &layout.corners;
-      auto next = [sizes, indices, f = std::size_t(0), k = std::size_t(0), j = std::uint32_t(1)](
-                      std::size_t, std::uint32_t* out) mutable {
-        while (j + 1 >= (*sizes)[f]) k += (*sizes)[f++], j = 1;
-        out[0] = (*indices)[k], out[1] = (*indices)[k + j], out[2] = (*indices)[k + j + 1];
-        ++j;
-      };
-      prim.indices = add_with<std::uint32_t>(triangles, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                             TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false, std::move(next));
-      model.accessors.back().count = 3 * triangles;  // an element above is a triangle; glTF counts indices
+      prim.indices = add_view(triangles * 12, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 3 * triangles,
+                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, [sizes, indices](byte_stream& out) {
+                                for_each_triangle(*sizes, *indices, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+                                  const std::uint32_t t[3] = {a, b, c};
+                                  out.s.append(reinterpret_cast<const char*>(t), sizeof t);
+                                  out.step();
+                                });
+                              });
     } else {
       prim.mode = TINYGLTF_MODE_POINTS;  // a point cloud stays a point cloud
     }
@@ -199,20 +211,15 @@ class builder {
   }
 
  private:
-  /// Every view's elements in turn, in pieces of about 4 MiB.
+  /// Every view's bytes in turn, in pieces of about 4 MiB.
   void write_buffer(const byte_sink& put) {
     std::string piece;
     byte_stream out(piece, &put);
-    for (view_data& v : views_) {
-      out.s.resize(out.s.size() + (v.offset - written_));  // alignment
-      written_ = v.offset;
-      for (std::size_t i = 0; i < v.count; ++i) {
-        const std::size_t at = out.s.size();
-        out.s.resize(at + v.element_bytes);
-        v.element(i, reinterpret_cast<unsigned char*>(&out.s[at]));
-        out.step();
-      }
-      written_ += v.count * v.element_bytes;
+    std::size_t written = 0;
+    for (const view_data& v : views_) {
+      out.s.append(v.offset - written, '\0');  // alignment
+      v.write(out);
+      written = v.offset + v.bytes;
     }
     out.finish();
   }
@@ -233,20 +240,14 @@ class builder {
   };
 
   struct view_data {
-    std::size_t offset, count, element_bytes;
-    std::function<void(std::size_t, unsigned char*)> element;
+    std::size_t offset, bytes;
+    std::function<void(byte_stream&)> write;
   };
   std::vector<view_data> views_;
-  std::size_t size_ = 0, written_ = 0;
+  std::size_t size_ = 0;
 };
 
 }  // namespace
-
-std::size_t gltf_layout::triangle_count(const mesh& m) const {
-  std::size_t n = 0;
-  for (const std::uint32_t size : m.face_sizes) n += size >= 3 ? size - 2 : 0;
-  return n;
-}
 
 gltf_layout make_gltf_layout(const mesh& m) {
   gltf_layout layout;

@@ -32,7 +32,6 @@ struct gltf_layout {
   std::size_t vertex_count(const mesh& m) const { return source.empty() ? m.positions.size() : source.size(); }
   /// The mesh vertex of glTF vertex i.
   std::uint32_t mesh_vertex(std::size_t i) const { return source.empty() ? std::uint32_t(i) : source[i]; }
-  std::size_t triangle_count(const mesh& m) const;
 };
 gltf_layout make_gltf_layout(const mesh& m);
 

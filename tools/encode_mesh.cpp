@@ -124,8 +124,7 @@ void encode_ply(byte_stream& out, const mesh& topo, const std::vector<vec3d>& po
 
 void encode_stl(byte_stream& out, const mesh& topo, const std::vector<vec3d>& pos) {
   std::string& s = out.s;
-  std::uint32_t triangles = 0;
-  for (const std::uint32_t size : topo.face_sizes) triangles += size >= 3 ? size - 2 : 0;
+  const std::uint32_t triangles = std::uint32_t(triangle_count(topo));
   std::string header = "posetween frame (binary STL)";
   header.resize(80, ' ');
   s += header;

@@ -7,8 +7,9 @@
 // - .gltf with the buffer in a data URI: the JSON up to the URI's comma,
 //   the buffer in base64, the rest of the JSON.
 // tinygltf's writers hold the buffer, copy it, then hold the whole file
-// (for ten million vertices, 1.4 GB at the peak for a GLB, 2.5 GB for a
-// .gltf), and do not check GLB's 4 GiB limit.
+// (for ten million vertices and a morph target: a GLB of 480 MB, a .gltf
+// of 640 MB, each held about three times over), and do not check GLB's
+// 4 GiB limit.
 
 #include <cstddef>
 #include <string>

@@ -172,12 +172,6 @@ void output_set::write_with(std::size_t i, const std::function<void(const sink& 
   if (::close(fd) != 0) throw io_error(e.final_path + ": write failed: " + reason(errno));
 }
 
-void output_set::write(std::size_t i, const std::vector<std::string_view>& pieces) {
-  write_with(i, [&](const sink& put) {
-    for (const std::string_view bytes : pieces) put(bytes);
-  });
-}
-
 void output_set::commit() {
   std::shared_lock lock(gate());
   for (std::size_t i = 0; i < entries_.size(); ++i) {

@@ -53,8 +53,6 @@ class output_set {
   /// the reason (disk full, ...).
   using sink = byte_sink;
   void write_with(std::size_t i, const std::function<void(const sink& put)>& produce);
-  void write(std::size_t i, const std::vector<std::string_view>& pieces);
-  void write(std::size_t i, const std::string& bytes) { write(i, std::vector<std::string_view>{bytes}); }
 
   /// Renames every written file into place. Throws io_error on failure
   /// (after rolling back what it can).

@@ -93,13 +93,22 @@ inline part whole_part(const mesh& m, std::string name) {
 /// Calls f(a, b, c) with the vertex indices of every triangle of the fan
 /// triangulation of each face (a polygon v0 v1 ... vk gives v0 vj vj+1), in
 /// face order; faces of fewer than 3 vertices give none.
-template <class F> void for_each_triangle(const mesh& m, F&& f) {
+/// The same over faces given as sizes and indices (glTF's corners).
+template <class F>
+void for_each_triangle(const std::vector<std::uint32_t>& face_sizes, const std::vector<std::uint32_t>& face_indices, F&& f) {
   std::size_t k = 0;
-  for (const std::uint32_t size : m.face_sizes) {
-    for (std::uint32_t j = 1; j + 1 < size; ++j)
-      f(m.face_indices[k], m.face_indices[k + j], m.face_indices[k + j + 1]);
+  for (const std::uint32_t size : face_sizes) {
+    for (std::uint32_t j = 1; j + 1 < size; ++j) f(face_indices[k], face_indices[k + j], face_indices[k + j + 1]);
     k += size;
   }
+}
+template <class F> void for_each_triangle(const mesh& m, F&& f) { for_each_triangle(m.face_sizes, m.face_indices, f); }
+
+/// How many triangles for_each_triangle gives.
+inline std::size_t triangle_count(const mesh& m) {
+  std::size_t n = 0;
+  for (const std::uint32_t size : m.face_sizes) n += size >= 3 ? size - 2 : 0;
+  return n;
 }
 
 }  // namespace tween
