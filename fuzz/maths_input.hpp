@@ -13,20 +13,20 @@
 
 #include <fuzzer/FuzzedDataProvider.h>
 
-namespace tween::fuzz {
+namespace posetween::scene::fuzz {
 struct precondition {};
-}  // namespace tween::fuzz
+}  // namespace posetween::scene::fuzz
 
 #define POSETWEEN_ASSERT(condition, message)             \
   do {                                                   \
-    if (!(condition)) throw ::tween::fuzz::precondition{}; \
+    if (!(condition)) throw ::posetween::scene::fuzz::precondition{}; \
   } while (0)
 
 #include <posetween/posetween.hpp>
 
 #include "fuzz_check.hpp"
 
-namespace tween::fuzz {
+namespace posetween::scene::fuzz {
 
 /// Any double at all: raw bits (NaN, infinities, denormals), a value from a
 /// list of hard ones, or a tame one; `previous` lets a value repeat.
@@ -115,4 +115,4 @@ inline int run_modes(const std::uint8_t* data, std::size_t size, mode a, mode b,
   return 0;
 }
 
-}  // namespace tween::fuzz
+}  // namespace posetween::scene::fuzz

@@ -15,10 +15,10 @@
 #include <string>
 
 #include "fuzz_check.hpp"
-#include "parts.hpp"
-#include "read_scene.hpp"
+#include "match/parts.hpp"
+#include <posetween/scene/read.hpp>
 
-namespace tween::fuzz {
+namespace posetween::scene::fuzz {
 
 /// A private directory for this process's input file (in /dev/shm when
 /// there is one, so the file never reaches a disk).
@@ -32,7 +32,7 @@ inline const std::string& scratch_dir() {
   return dir;
 }
 
-inline void check_scene(const scene& s) {
+inline void check_scene(const scene_data& s) {
   const mesh& m = s.geometry;
   const std::size_t n = m.positions.size();
   FUZZ_CHECK(n > 0);
@@ -67,10 +67,10 @@ inline int read_one(const std::uint8_t* data, std::size_t size, const char* exte
     if (!out) std::abort();
   }
   try {
-    const scene s = read_scene(path);
+    const scene_data s = read_scene(path);
     check_scene(s);
     for (const parts_mode mode : {parts_mode::automatic, parts_mode::components}) {
-      scene grouped = s;
+      scene_data grouped = s;
       grouped.parts = parts_of(s, mode, "input");
       check_scene(grouped);
     }
@@ -80,9 +80,9 @@ inline int read_one(const std::uint8_t* data, std::size_t size, const char* exte
   return 0;
 }
 
-}  // namespace tween::fuzz
+}  // namespace posetween::scene::fuzz
 
 #define POSETWEEN_READ_TARGET(extension)                                           \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
-    return tween::fuzz::read_one(data, size, extension);                          \
+    return posetween::scene::fuzz::read_one(data, size, extension);                          \
   }

@@ -12,7 +12,7 @@
 
 namespace {
 
-using namespace tween::fuzz;
+using namespace posetween::scene::fuzz;
 namespace pt = posetween;
 
 template <class T> void robustness(FuzzedDataProvider& in) {

@@ -11,7 +11,7 @@
 
 namespace {
 
-using namespace tween::fuzz;
+using namespace posetween::scene::fuzz;
 namespace pt = posetween;
 
 template <class T> pt::path_options<T> options(FuzzedDataProvider& in, std::size_t segments, bool tame_values) {

@@ -9,7 +9,7 @@
 
 namespace {
 
-using namespace tween::fuzz;
+using namespace posetween::scene::fuzz;
 namespace pt = posetween;
 
 template <class T> void contract(FuzzedDataProvider& in) {

@@ -1,13 +1,13 @@
 // The matching stage on its own: scenes in, poses in START's vertex order out.
 #include <catch2/catch.hpp>
 
-#include "match.hpp"
+#include "match/match.hpp"
 
-using namespace tween;
+using namespace posetween::scene;
 
 namespace {
-scene triangle_fan(std::size_t n, double dx) {
-  scene s;
+scene_data triangle_fan(std::size_t n, double dx) {
+  scene_data s;
   for (std::size_t i = 0; i < n; ++i) s.geometry.positions.emplace_back(double(i) + dx, double(i * i % 7), 0.5);
   for (std::uint32_t i = 1; i + 1 < n; ++i) {
     s.geometry.face_sizes.push_back(3);
@@ -18,8 +18,8 @@ scene triangle_fan(std::size_t n, double dx) {
 }  // namespace
 
 TEST_CASE("match: by index keeps the pose's own vertices in order", "[stages][match]") {
-  const scene a = triangle_fan(6, 0);
-  scene b = triangle_fan(6, 3);
+  const scene_data a = triangle_fan(6, 0);
+  scene_data b = triangle_fan(6, 3);
   b.geometry.normals.assign(6, vec3d(0, 0, 1));
   const matched_pose m = match_by_index(a, "a.obj", std::move(b), "b.obj");
   CHECK(m.path == "b.obj");
@@ -32,14 +32,14 @@ TEST_CASE("match: by index keeps the pose's own vertices in order", "[stages][ma
 }
 
 TEST_CASE("match: a different vertex count or different faces is refused, naming both files", "[stages][match]") {
-  const scene a = triangle_fan(6, 0);
+  const scene_data a = triangle_fan(6, 0);
   try {
     match_by_index(a, "a.obj", triangle_fan(7, 0), "b.obj");
     FAIL("no error");
   } catch (const io_error& e) {
     CHECK(std::string(e.what()) == "b.obj: has 7 vertices, a.obj has 6: the poses must be the same mesh");
   }
-  scene c = triangle_fan(6, 0);
+  scene_data c = triangle_fan(6, 0);
   std::swap(c.geometry.face_indices[7], c.geometry.face_indices[8]);  // face 2 turned over
   try {
     match_by_index(a, "a.obj", std::move(c), "c.obj");
@@ -51,11 +51,11 @@ TEST_CASE("match: a different vertex count or different faces is refused, naming
 
 TEST_CASE("match: parts paired by name, order and least travel", "[stages][match]") {
   // Three triangles; the pose lists them in another order, each moved a little.
-  scene a, b;
+  scene_data a, b;
   const std::vector<std::string> names{"x", "y", "z"};
   const std::vector<std::size_t> order{2, 0, 1};  // b's part q is a's part order[q]
   for (std::size_t q = 0; q < 3; ++q) {
-    for (scene* s : {&a, &b}) {
+    for (scene_data* s : {&a, &b}) {
       const std::size_t src = s == &a ? q : order[q];
       part p;
       p.name = names[src];

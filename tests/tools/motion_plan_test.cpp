@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "motion_plan.hpp"
+#include "plan/motion_plan.hpp"
 
-using namespace tween;
+using namespace posetween::scene;
 using posetween::quatd;
 
 namespace {
@@ -44,7 +44,7 @@ TEST_CASE("motion_plan: key frames are the key poses' own vertices, noise includ
   const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 1.0), {3, 0, 0}};
   const rigidd x2{quatd::from_axis_angle({1, 1, 0}, 2.0) * x1.rotation, {5, 2, 1}};
   for (auto interp : {posetween::path_kind::linear, posetween::path_kind::smooth}) {
-    std::vector<matched_pose> keys{match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-5),
+    std::vector<matched_pose> keys{match_start(scene_data{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-5),
                                    moved(m, x2, "c.obj", 1e-5)};
     const auto expected_b = keys[1].positions, expected_c = keys[2].positions;
     plan_settings s;
@@ -82,7 +82,7 @@ TEST_CASE("motion_plan: the pivot moves on a straight line between two keys", "[
   s.frames = 9;
   s.key_frames = {0, 8};
   std::vector<std::string> warnings;
-  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x, "b.obj")}, s, warnings);
+  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene_data{m, {}, {}, {}}, "a.obj"), moved(m, x, "b.obj")}, s, warnings);
   const vec3d c = plan.bodies()[0].pivot, xc = x.apply(c);
   for (long k = 0; k <= 8; ++k) {
     const vec3d want = c + (xc - c) * (double(k) / 8);
@@ -98,7 +98,7 @@ TEST_CASE("motion_plan: morph weights follow the segments", "[stages][plan]") {
   s.key_frames = {0, 5, 20};
   std::vector<std::string> warnings;
   const rigidd x1{quatd::from_axis_angle({0, 0, 1}, 0.5), {1, 0, 0}};
-  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-4), moved(m, x1, "c.obj", 1e-4)},
+  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene_data{m, {}, {}, {}}, "a.obj"), moved(m, x1, "b.obj", 1e-4), moved(m, x1, "c.obj", 1e-4)},
                          s, warnings);
   REQUIRE(plan.morph_target_count(0) == 2);
   std::vector<double> w;
@@ -121,7 +121,7 @@ TEST_CASE("motion_plan: a key that is not a rigid motion is refused, naming it",
   s.frames = 5;
   s.key_frames = {0, 4};
   std::vector<std::string> warnings;
-  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene{m, {}, {}, {}}, "a.obj"), bent}, s, warnings);
+  const motion_plan plan(m, {whole_part(m, "m")}, {match_start(scene_data{m, {}, {}, {}}, "a.obj"), bent}, s, warnings);
   try {
     plan.check_rigidity();
     FAIL("no error");

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cstring>
 
-#include "read_scene.hpp"
+#include <posetween/scene/read.hpp>
 #include "stage_util.hpp"
 
-using namespace tween;
+using namespace posetween::scene;
 using stage_test::temp_dir;
 
 namespace {
@@ -24,7 +24,7 @@ std::string error_of(const std::string& path) {
 TEST_CASE("read_scene: OBJ in file order, in double, one part named after the file", "[stages][read]") {
   temp_dir d;
   const std::string p = d.file("box.obj", stage_test::cube_obj() + "v 0.1234567890123 0 0\n");
-  const scene s = read_scene(p);
+  const scene_data s = read_scene(p);
   REQUIRE(s.geometry.positions.size() == 9);
   CHECK(s.geometry.positions[8].x == 0.1234567890123);  // OpenMesh alone would round to float
   CHECK(s.geometry.face_sizes.size() == 6);
@@ -92,7 +92,7 @@ TEST_CASE("read_scene: glTF mesh nodes are parts, world transforms applied", "[s
       R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
       R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
       R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}]})";
-  const scene s = read_scene(d.file("two.gltf", doc));
+  const scene_data s = read_scene(d.file("two.gltf", doc));
   REQUIRE(s.parts.size() == 2);
   CHECK(s.parts[0].name == "base");
   CHECK(s.parts[1].name == "arm");
@@ -110,18 +110,18 @@ TEST_CASE("read_scene: OBJ 'o' blocks (else 'g' groups) are parts", "[stages][re
   temp_dir d;
   const std::string two = "o left\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n"
                           "o right\nv 5 0 0\nv 6 0 0\nv 5 1 0\nv 5 0 1\ng sub\nf 4 5 6\nf 4 6 7\n";
-  const scene s = read_scene(d.file("two.obj", two));
+  const scene_data s = read_scene(d.file("two.obj", two));
   REQUIRE(s.parts.size() == 2);
   CHECK(s.parts[0].name == "left");
   CHECK(s.parts[1].name == "right");
   CHECK(s.parts[1].vertices == std::vector<std::uint32_t>{3, 4, 5, 6});
   CHECK(s.parts[1].faces == std::vector<std::uint32_t>{1, 2});
   // Groups when there are no objects.
-  const scene g = read_scene(d.file("g.obj", "g a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ng b\nv 3 0 0\nv 4 0 0\nv 3 1 0\nf 4 5 6\n"));
+  const scene_data g = read_scene(d.file("g.obj", "g a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ng b\nv 3 0 0\nv 4 0 0\nv 3 1 0\nf 4 5 6\n"));
   REQUIRE(g.parts.size() == 2);
   CHECK(g.parts[1].name == "b");
   // A face across blocks: one part, with a warning.
-  const scene x = read_scene(d.file("x.obj", "o a\nv 0 0 0\nv 1 0 0\no b\nv 0 1 0\nf 1 2 3\n"));
+  const scene_data x = read_scene(d.file("x.obj", "o a\nv 0 0 0\nv 1 0 0\no b\nv 0 1 0\nf 1 2 3\n"));
   CHECK(x.parts.size() == 1);
   CHECK(x.warnings.size() == 1);
 }
@@ -166,7 +166,7 @@ std::string binary_ply(bool big) {
 TEST_CASE("read_scene: PLY read by the project's own reader, ASCII and binary", "[stages][read]") {
   temp_dir d;
   for (bool big : {false, true}) {
-    const scene s = read_scene(d.file(big ? "be.ply" : "le.ply", binary_ply(big)));
+    const scene_data s = read_scene(d.file(big ? "be.ply" : "le.ply", binary_ply(big)));
     REQUIRE(s.geometry.positions.size() == 5);
     CHECK(s.geometry.positions[3] == vec3d(0.1 * 3, 9, -3));  // the double x kept whole
     CHECK(s.geometry.normals.size() == 5);
@@ -174,7 +174,7 @@ TEST_CASE("read_scene: PLY read by the project's own reader, ASCII and binary", 
     CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 1, 2, 3, 4});
   }
   // ASCII: a float property reads as the float it names.
-  const scene a = read_scene(d.file("a.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+  const scene_data a = read_scene(d.file("a.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                              "property float z\nproperty float u\nproperty float v\nelement face 1\n"
                                              "property list uchar int vertex_indices\nend_header\n"
                                              "0.1 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"));
@@ -207,7 +207,7 @@ TEST_CASE("read_scene: malformed PLY bodies are refused with the reason", "[stag
   CHECK_THAT(error_of(d.file("fhalf.ply", float_list + "3 0 1 1.5\n")), Catch::Contains("vertex 1.5, which is not a whole number"));
   CHECK_THAT(error_of(d.file("fnan.ply", float_list + "3 0 1 nan\n")), Catch::Contains("vertex nan, which is not a whole number"));
   CHECK_THAT(error_of(d.file("fcount.ply", float_list + "2.5 0 1 2\n")), Catch::Contains("impossible corner count (2.5)"));
-  const scene whole = read_scene(d.file("fok.ply", float_list + "3 0 1 2\n"));
+  const scene_data whole = read_scene(d.file("fok.ply", float_list + "3 0 1 2\n"));
   CHECK(whole.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2});
   CHECK_THAT(error_of(d.file("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n0\n")),
              Catch::Contains("unknown PLY property type 'quaternion'"));

@@ -5,12 +5,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "encode_mesh.hpp"
-#include "gltf_file.hpp"
+#include "write/encode_mesh.hpp"
+#include "write/gltf_file.hpp"
 #include "stage_util.hpp"
-#include "write_frames.hpp"
+#include "write/write_frames.hpp"
 
-using namespace tween;
+using namespace posetween::scene;
 
 namespace {
 mesh square() {
@@ -70,7 +70,7 @@ TEST_CASE("write_frames: a sequence through an output set, committed together", 
   output_set outputs({});
   outputs.plan(output_paths(spec));
   const std::atomic<bool> interrupted{false};
-  write_frames(plan, scene{m, {}, {}, {}}, "start.ply", spec, outputs, interrupted);  // not an OBJ: plain frames
+  write_frames(plan, scene_data{m, {}, {}, {}}, "start.ply", spec, outputs, interrupted);  // not an OBJ: plain frames
   CHECK_FALSE(std::filesystem::exists(d / "f_2.obj"));  // not before commit
   outputs.commit();
   CHECK(slurp(d / "f_2.obj") == "# posetween frame\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0.25\nf 1 2 3 4\n");
@@ -90,7 +90,7 @@ TEST_CASE("write_frames: an interrupt leaves nothing behind", "[stages][write]")
     output_set outputs({});
     outputs.plan(output_paths(spec));
     const std::atomic<bool> interrupted{true};
-    CHECK_THROWS_AS(write_frames(plan, scene{m, {}, {}, {}}, "a.obj", spec, outputs, interrupted), run_error);
+    CHECK_THROWS_AS(write_frames(plan, scene_data{m, {}, {}, {}}, "a.obj", spec, outputs, interrupted), run_error);
   }
   CHECK(std::filesystem::is_empty(d.path));
 }

@@ -1,0 +1,60 @@
+# posetween::scene: the pipeline of tween_cli as a library (C++17, static,
+# position-independent so that the Python module can link it). Its sources
+# sit in one folder per stage of the data flow:
+#   src/read   the format readers and their checks (a file -> a scene)
+#   src/match  parts and vertices paired across poses
+#   src/plan   fits, rigid bodies, node motion, paths; the in-memory plan
+#   src/write  the encoders, the output files, the frame writers
+#   src/job    the whole job (run), its settings and its report
+#   src/common what several stages share (formats by extension, numbers)
+# Its public headers are include/posetween/scene/*.hpp; OpenMesh, tinygltf
+# and nlohmann stay private.
+if(NOT POSETWEEN_BUILD_FUZZERS)
+  find_package(OpenMesh REQUIRED)
+  find_package(TinyGLTF REQUIRED)
+  set(TWEEN_OPENMESH OpenMeshCore)
+  set(TWEEN_TINYGLTF TinyGLTF::TinyGLTF)
+endif()
+find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geometry)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(posetween_scene STATIC
+  src/common/formats.cpp src/common/console.cpp
+  src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
+  src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp
+  src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp
+  src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/plan.cpp
+  src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
+  src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp
+  src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp)
+add_library(posetween::scene ALIAS posetween_scene)
+set_target_properties(posetween_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene
+                      OUTPUT_NAME posetween_scene)
+target_compile_features(posetween_scene PUBLIC cxx_std_17)
+target_include_directories(posetween_scene
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(posetween_scene
+  PUBLIC posetween::posetween
+  PRIVATE Threads::Threads ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF}
+          $<BUILD_INTERFACE:posetween_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+          $<BUILD_INTERFACE:nanoflann::nanoflann>)
+# GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
+# containers (instantiated in our file, so not silenced as a system header).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/read/read_openmesh.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
+
+# The stages' own headers, for posetween's stage tests and fuzz targets
+# (never installed).
+add_library(posetween_scene_internals INTERFACE)
+target_include_directories(posetween_scene_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(posetween_scene_internals INTERFACE posetween_scene Threads::Threads)
+
+if(POSETWEEN_INSTALL)
+  install(TARGETS posetween_scene EXPORT posetween-scene-targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/posetween DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT posetween-scene-targets NAMESPACE posetween:: DESTINATION ${_pt_cmake_dir})
+endif()

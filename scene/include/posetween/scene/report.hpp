@@ -1,0 +1,65 @@
+#pragma once
+// What a job reports: the figures tween_cli's --json prints, as values.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <posetween/rigid.hpp>
+#include <posetween/scene/types.hpp>
+
+namespace posetween::scene {
+
+/// A fit's pose and rms at one key.
+struct key_record {
+  posetween::rigidd transform;  ///< START -> this key
+  double rms = 0;
+  std::string file;  ///< the key's file (empty in a part's keys)
+  long frame = 0;    ///< the key's frame (0 in a part's keys)
+};
+
+/// One part: its size, its own fit at every key, and its rigid body.
+struct part_record {
+  std::string name;
+  std::size_t vertices = 0;
+  posetween::rigidd transform;  ///< START -> the last key
+  double rms = 0, max_error = 0;  ///< the worst over the keys
+  std::size_t body = 0;
+  std::vector<key_record> keys;
+};
+
+/// The worst fit over every part and key (known once the poses are fitted).
+struct fit_figures {
+  double rms = 0, max_error = 0;
+  int rank = 3;
+  double uniqueness = 0;
+  double tolerance = 0;      ///< absolute: the relative tolerance times the diagonal
+  double bbox_diagonal = 0;  ///< of START's vertices
+};
+
+/// What a complete run adds.
+struct run_figures {
+  std::string status;  ///< "ok", or "degenerate" when some rotation was undetermined
+  posetween::rigidd transform;  ///< the first body's motion to the last key
+  long frames = 0;
+  long first = 0, last = 0;  ///< the frame range written
+  std::string motion, interp, ease;
+  vec3d pivot{0};  ///< the first body's pivot
+  std::vector<std::string> outputs;
+  std::vector<key_record> keys;  ///< the first body's pose at each key, the worst part rms there
+  std::vector<part_record> parts;
+  std::size_t bodies = 0;
+  double seconds_read = 0, seconds_plan = 0, seconds_write = 0;
+};
+
+struct report {
+  std::optional<fit_figures> fit;   ///< set once the poses are fitted
+  std::optional<run_figures> done;  ///< set once the outputs are in place
+  std::vector<std::string> warnings;
+  std::optional<std::string> error;  ///< a caller's record of a failure (to_json: "status": "error")
+  /// The JSON document tween_cli --json prints (keys sorted, `indent`
+  /// spaces; -1 for one line).
+  std::string to_json(int indent = 2) const;
+};
+
+}  // namespace posetween::scene

@@ -1,0 +1,168 @@
+#include "job/poses.hpp"
+
+#include <filesystem>
+#include <future>
+
+#include <posetween/fit.hpp>
+
+#include "match/match_geometry.hpp"
+#include "match/parts.hpp"
+#include "common/formats.hpp"
+#include <posetween/scene/read.hpp>
+
+namespace posetween::scene {
+namespace {
+
+/// Every input's scene, read at the same time when their readers allow it
+/// (OBJ, PLY and glTF; OpenMesh's readers share state, so OFF and STL are
+/// read one after the other). Errors come out in input order.
+std::vector<std::future<scene_data>> read_all(const std::vector<std::string>& paths) {
+  bool together = paths.size() > 1;
+  std::uintmax_t bytes = 0;
+  for (const auto& p : paths) {
+    const auto f = format_of(p);
+    together = together && f && (*f == mesh_format::ply || *f == mesh_format::obj || is_gltf(*f));
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(p, ec);
+    bytes += ec ? 0 : size;
+  }
+  // A reader holds its file's bytes and the mesh it makes: past 256 MB of
+  // input, one at a time, so that the peak is one file's reading, not all.
+  together = together && bytes <= (std::uintmax_t(256) << 20);
+  std::vector<std::future<scene_data>> out;
+  for (const auto& p : paths)
+    out.push_back(std::async(together ? std::launch::async : std::launch::deferred, [p] { return read_scene(p); }));
+  return out;
+}
+
+/// --match geometry's options: the tolerance in START's units, --symmetry.
+geometry_options geometry_options_of(const job& j, const scene_data& start) {
+  geometry_options g;
+  g.tolerance = j.tolerance * bbox_diagonal(start.geometry.positions);
+  g.smallest = j.symmetry == symmetry_rule::smallest;
+  return g;
+}
+
+/// Matches by geometry through `match` (given the warnings and notes to
+/// fill), then says them.
+template <class F> matched_pose told(const teller& say, F&& match) {
+  std::vector<std::string> warnings, notes;
+  matched_pose m = match(warnings, notes);
+  for (const auto& w : warnings) say.warn(w);
+  for (const auto& n : notes) say.info(n);
+  return m;
+}
+
+/// One pose of a single-body scene in START's vertex order (--match).
+/// auto: by index when the poses list the same faces and the index fit is
+/// rigid, else by geometry, and if that fails too, by index (whose error
+/// then explains).
+matched_pose match_pose(const job& j, const scene_data& start, scene_data&& pose, const std::string& path,
+                        const teller& say) {
+  const geometry_options g = geometry_options_of(j, start);
+  auto by_geometry = [&] {
+    return told(say, [&](auto& warnings, auto& notes) {
+      return match_by_geometry(start, j.inputs[0], std::move(pose), path, g, warnings, notes);
+    });
+  };
+  if (j.match == vertex_matching::geometry) return by_geometry();
+  const mesh& a = start.geometry;
+  const mesh& b = pose.geometry;
+  if (j.match == vertex_matching::automatic) {
+    const bool same_faces = a.positions.size() == b.positions.size() && a.face_sizes == b.face_sizes &&
+                            a.face_indices == b.face_indices;
+    if (!same_faces || !(posetween::fit_rigid(a.positions, b.positions).rms <= g.tolerance)) {
+      try {
+        matched_pose m = by_geometry();
+        say.info(path + ": vertices matched by geometry (its vertices, their order or its faces differ from " +
+                 j.inputs[0] + "'s)");
+        return m;
+      } catch (const io_error&) {
+        // fall through: the index match says what is wrong
+      }
+    }
+  }
+  return match_by_index(start, j.inputs[0], std::move(pose), path);
+}
+
+/// One pose of a scene of parts in START's vertex order: each part by
+/// index, or by geometry (--match geometry; auto when the index match fails).
+matched_pose match_scene_pose(const job& j, vertex_matching match, const scene_parts& a, const scene_parts& b,
+                              const std::vector<std::size_t>& pairs, const teller& say) {
+  auto by_geometry = [&] {
+    return told(say, [&](auto& warnings, auto& notes) {
+      return match_parts_by_geometry(a, b, pairs, geometry_options_of(j, a.geometry), warnings, notes);
+    });
+  };
+  if (match == vertex_matching::geometry) return by_geometry();
+  if (match == vertex_matching::index) return match_parts(a, b, pairs);
+  try {
+    return match_parts(a, b, pairs);
+  } catch (const io_error& index_error) {
+    try {
+      matched_pose m = by_geometry();
+      say.info(b.path + ": the parts' vertices matched by geometry (their vertices, order or faces differ from " +
+               a.path + "'s)");
+      return m;
+    } catch (const io_error&) {
+      throw index_error;
+    }
+  }
+}
+
+const char* name_of(part_matching how) {
+  switch (how) {
+    case part_matching::name: return "name";
+    case part_matching::order: return "order";
+    case part_matching::nearest: return "nearest";
+    default: return "auto";
+  }
+}
+
+/// Pose i (> 0) of a scene of parts, its parts paired with START's.
+matched_pose match_parts_of(const job& j, poses& out, scene_data&& pose, std::size_t i, const teller& say,
+                            std::string& used) {
+  const std::vector<part> parts = parts_of(pose, j.parts, std::filesystem::path(j.inputs[i]).stem().string());
+  const double tolerance = j.tolerance * bbox_diagonal(out.start.geometry.positions);
+  const scene_parts a{out.start, out.parts, j.inputs[0]}, b{pose, parts, j.inputs[i]};
+  const bool nearest = j.match_parts == part_matching::nearest;
+  if (j.match == vertex_matching::geometry && nearest)
+    throw usage_error("--match-parts nearest pairs parts by their vertices in order; with --match geometry, "
+                      "pair them by name or order");
+  const std::vector<std::size_t> pairs = pair_parts(a, b, j.match_parts, tolerance, used);
+  // nearest has paired the parts by their vertices in order: by index.
+  return match_scene_pose(j, nearest ? vertex_matching::index : j.match, a, b, pairs, say);
+}
+
+}  // namespace
+
+poses read_poses(const job& j, const teller& say) {
+  poses out;
+  std::string used;
+  std::vector<std::future<scene_data>> reading = read_all(j.inputs);
+  for (std::size_t i = 0; i < j.inputs.size(); ++i) {
+    scene_data pose = reading[i].get();
+    for (const auto& w : pose.warnings) say.warn(j.inputs[i] + ": " + w);
+    if (i > 0) out.nodes.push_back(pose.nodes);
+    if (i == 0) {
+      out.start = std::move(pose);
+      out.parts = parts_of(out.start, j.parts, std::filesystem::path(j.inputs[0]).stem().string());
+      // From here the parts are out.parts; START's own go (a whole part is
+      // two index lists as long as the mesh: 120 MB at 10M vertices).
+      std::vector<part>().swap(out.start.parts);
+      out.keys.push_back(match_start(out.start, j.inputs[0]));
+    } else if (out.parts.size() == 1 && j.parts != parts_mode::components) {
+      out.keys.push_back(match_pose(j, out.start, std::move(pose), j.inputs[i], say));
+    } else {
+      out.keys.push_back(match_parts_of(j, out, std::move(pose), i, say, used));
+    }
+  }
+  if (out.parts.size() > 1)
+    say.info(std::to_string(out.parts.size()) + " parts" +
+             (j.inputs.size() > 1 && !used.empty() ? ", matched by " + used
+              : j.match_parts == part_matching::automatic ? ""
+                                                          : std::string(", matched by ") + name_of(j.match_parts)));
+  return out;
+}
+
+}  // namespace posetween::scene

@@ -1,0 +1,133 @@
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "job/report_figures.hpp"
+
+namespace posetween::scene {
+
+fit_figures fit_figures_of(const motion_plan& plan) {
+  fit_figures f;
+  f.uniqueness = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < plan.parts().size(); ++p)
+    for (std::size_t j = 1; j < plan.keys().size(); ++j) {
+      const auto& fit = plan.part_fit(p, j);
+      f.rms = std::max(f.rms, fit.rms);
+      f.max_error = std::max(f.max_error, fit.max_error);
+      f.rank = std::min(f.rank, fit.rank);
+      f.uniqueness = std::min(f.uniqueness, fit.uniqueness);
+    }
+  f.tolerance = plan.tolerance();
+  f.bbox_diagonal = plan.diagonal();
+  return f;
+}
+
+std::vector<part_record> part_records(const motion_plan& plan) {
+  std::vector<part_record> parts;
+  for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+    part_record r;
+    for (std::size_t j = 0; j < plan.keys().size(); ++j) {
+      const auto& fit = plan.part_fit(p, j);
+      r.rms = std::max(r.rms, fit.rms);
+      r.max_error = std::max(r.max_error, fit.max_error);
+      key_record k;
+      k.transform = fit.transform;
+      k.rms = fit.rms;
+      r.keys.push_back(k);
+    }
+    r.transform = plan.part_fit(p, plan.keys().size() - 1).transform;
+    r.name = plan.parts()[p].name;
+    r.vertices = plan.parts()[p].vertices.size();
+    r.body = plan.body_of(p);
+    parts.push_back(std::move(r));
+  }
+  return parts;
+}
+
+std::vector<key_record> key_records(const motion_plan& plan) {
+  std::vector<key_record> keys;
+  for (std::size_t j = 0; j < plan.keys().size(); ++j) {
+    key_record k;
+    for (std::size_t p = 0; p < plan.parts().size(); ++p) k.rms = std::max(k.rms, plan.part_fit(p, j).rms);
+    k.transform = plan.bodies()[0].keys[j].fit.transform;
+    k.file = plan.keys()[j].path;
+    k.frame = plan.keys()[j].frame;
+    keys.push_back(std::move(k));
+  }
+  return keys;
+}
+
+namespace {
+
+nlohmann::json pose_json(const posetween::rigidd& x) {
+  return {{"rotation", {x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w}},
+          {"translation", {x.translation.x, x.translation.y, x.translation.z}}};
+}
+
+nlohmann::json parts_json(const std::vector<part_record>& parts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const part_record& r : parts) {
+    nlohmann::json keys = nlohmann::json::array();
+    for (const key_record& k : r.keys) {
+      nlohmann::json key = pose_json(k.transform);
+      key["rms"] = k.rms;
+      keys.push_back(key);
+    }
+    nlohmann::json part = pose_json(r.transform);
+    part["name"] = r.name;
+    part["vertices"] = r.vertices;
+    part["rms"] = r.rms;
+    part["max_error"] = r.max_error;
+    part["body"] = r.body;
+    part["keys"] = keys;
+    out.push_back(part);
+  }
+  return out;
+}
+
+void add_run(const run_figures& d, nlohmann::json& out) {
+  out["status"] = d.status;
+  out["transform"] = pose_json(d.transform);
+  out["frames"] = d.frames;
+  out["frame_range"] = {d.first, d.last};
+  out["motion"] = d.motion;
+  out["interp"] = d.interp;
+  out["ease"] = d.ease;
+  out["pivot"] = {d.pivot.x, d.pivot.y, d.pivot.z};
+  out["outputs"] = d.outputs;
+  nlohmann::json keys = nlohmann::json::array();
+  for (const key_record& k : d.keys) {
+    nlohmann::json key = pose_json(k.transform);
+    key["file"] = k.file;
+    key["frame"] = k.frame;
+    key["rms"] = k.rms;
+    keys.push_back(key);
+  }
+  out["keys"] = keys;
+  out["parts"] = parts_json(d.parts);
+  out["bodies"] = d.bodies;
+  out["seconds"] = {{"read", d.seconds_read}, {"plan", d.seconds_plan}, {"write", d.seconds_write}};
+}
+
+}  // namespace
+
+std::string report::to_json(int indent) const {
+  nlohmann::json out = nlohmann::json::object();
+  if (fit) {
+    out["rms"] = fit->rms;
+    out["max_error"] = fit->max_error;
+    out["rank"] = fit->rank;
+    out["uniqueness"] = fit->uniqueness;
+    out["tolerance"] = fit->tolerance;
+    out["bbox_diagonal"] = fit->bbox_diagonal;
+  }
+  if (done) add_run(*done, out);
+  out["warnings"] = warnings;
+  if (error) {
+    out["status"] = "error";
+    out["error"] = *error;
+  }
+  return out.dump(indent);
+}
+
+}  // namespace posetween::scene

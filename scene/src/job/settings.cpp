@@ -1,0 +1,140 @@
+#include "job/settings.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace posetween::scene {
+namespace {
+
+/// "a,b,c": how a list was given, for the messages.
+template <class T> std::string joined(const std::vector<T>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  return s;
+}
+
+/// The frame of each key: as given (checked), or evenly spaced.
+std::vector<long> key_frames_of(const motion_settings& m, std::size_t key_count) {
+  const long keys = long(key_count);
+  if (m.key_frames.empty()) {
+    if (m.frames < keys)
+      throw usage_error("-n " + std::to_string(m.frames) + " is fewer frames than the " + std::to_string(keys) +
+                        " key poses (each key needs a frame of its own)");
+    std::vector<long> f;
+    for (long j = 0; j < keys; ++j) f.push_back(long(std::lround(double(j) * double(m.frames - 1) / double(keys - 1))));
+    return f;
+  }
+  const std::vector<long>& f = m.key_frames;
+  if (long(f.size()) != keys)
+    throw usage_error("--key-frames: " + std::to_string(f.size()) + " frames for " + std::to_string(keys) +
+                      " key poses (give one frame per pose)");
+  if (f.front() != 0 || f.back() != m.frames - 1)
+    throw usage_error("--key-frames: the first key is at frame 0 and the last at frame N - 1 = " +
+                      std::to_string(m.frames - 1) + " (got " + joined(f) + ")");
+  for (std::size_t j = 1; j < f.size(); ++j)
+    if (f[j] <= f[j - 1]) throw usage_error("--key-frames: frames must increase strictly (got " + joined(f) + ")");
+  return f;
+}
+
+/// One turn count per segment.
+std::vector<int> turns_of(const motion_settings& m, std::size_t keys) {
+  if (m.turns.empty()) return {};
+  if (m.turns.size() + 1 != keys)
+    throw usage_error("--turns: " + std::to_string(m.turns.size()) + " values for " + std::to_string(keys - 1) +
+                      " segments (give one per segment between consecutive poses)");
+  std::vector<int> out;
+  for (const long k : m.turns) {
+    if (std::labs(k) > 1000000) throw usage_error("--turns: " + std::to_string(k) + " turns is absurd");
+    out.push_back(int(k));
+  }
+  return out;
+}
+
+/// The comma-separated numbers of `text`; nothing if any is not a number.
+bool read_numbers(const std::string& text, std::vector<double>& out) {
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    try {
+      std::size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) return false;
+    } catch (const std::exception&) {
+      return false;
+    }
+    at = comma + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+ease_spec parse_ease(const std::string& e) {
+  using posetween::easingd;
+  ease_spec out;
+  out.name = e;
+  if (e == "linear") out.curve = easingd::linear();
+  else if (e == "ease") out.curve = easingd::ease();
+  else if (e == "in" || e == "ease-in") out.curve = easingd::ease_in();
+  else if (e == "out" || e == "ease-out") out.curve = easingd::ease_out();
+  else if (e == "in-out" || e == "ease-in-out") out.curve = easingd::ease_in_out();
+  else {
+    const std::string prefix = "cubic-bezier:";
+    const std::string bad = "--ease: '" + e + "' is not linear, ease, in, out, in-out or cubic-bezier:X1,Y1,X2,Y2";
+    std::vector<double> v;
+    if (e.compare(0, prefix.size(), prefix) != 0 || !read_numbers(e.substr(prefix.size()), v)) throw usage_error(bad);
+    for (const double x : v)
+      if (!std::isfinite(x)) throw usage_error(bad);
+    if (v.size() != 4) throw usage_error(bad);
+    if (!(v[0] >= 0 && v[0] <= 1 && v[2] >= 0 && v[2] <= 1))
+      throw usage_error("--ease: " + e + ": X1 and X2 must lie in [0, 1] (as in CSS), or time would run backwards");
+    out.curve = easingd::cubic_bezier(v[0], v[1], v[2], v[3]);
+  }
+  return out;
+}
+
+plan_settings plan_settings_of(const motion_settings& m, std::size_t keys) {
+  if (m.frames < 2) throw usage_error("-n: need at least 2 frames (the start and the end), got " + std::to_string(m.frames));
+  if (!(m.tolerance >= 0)) throw usage_error("--tolerance must be >= 0");
+  if (m.interp == posetween::path_kind::smooth && m.motion == posetween::motion::screw)
+    throw usage_error("--motion screw applies to --interp linear; a smooth path turns about its pivot (decoupled)");
+  if (m.pivot && !(std::isfinite(m.pivot->x) && std::isfinite(m.pivot->y) && std::isfinite(m.pivot->z)))
+    throw usage_error("--pivot: the point must be finite");
+  plan_settings p;
+  p.frames = m.frames;
+  p.key_frames = key_frames_of(m, keys);
+  p.interp = m.interp;
+  p.ends = m.ends;
+  p.ease = m.ease.curve;
+  p.turns = turns_of(m, keys);
+  p.motion = m.motion;
+  p.tolerance = m.tolerance;
+  p.pivot = m.pivot;
+  return p;
+}
+
+output_spec output_spec_of(const job& j) {
+  if (!(j.fps > 0) || !std::isfinite(j.fps)) throw usage_error("--fps must be > 0");
+  if (j.precision < 0 || j.precision > 17) throw usage_error("--precision takes 0 (shortest float) to 17 digits");
+  long first = 0, last = j.frames - 1;
+  if (j.frame_range) {
+    std::tie(first, last) = *j.frame_range;
+    if (first < 0 || last < first || last >= j.frames)
+      throw usage_error("--frame-range: " + std::to_string(first) + ":" + std::to_string(last) + " is outside the " +
+                        std::to_string(j.frames) + " frames 0:" + std::to_string(j.frames - 1) + " (or A > B)");
+  }
+  output_spec o = make_output_spec(j.output);
+  o.first = first;
+  o.last = last;
+  o.start_number = j.start_number;
+  o.fps = j.fps;
+  o.numbers = number_format{j.precision};
+  o.threads = j.threads;
+  o.keep_obj_lines = j.parts != parts_mode::whole;
+  return o;
+}
+
+}  // namespace posetween::scene

@@ -1,0 +1,199 @@
+// OFF and STL through OpenMesh, with the checks OpenMesh does not make: it
+// reads garbage as an empty mesh, trusts header counts, rounds OFF
+// coordinates to float, and duplicates the vertices of faces it cannot add
+// to its halfedge structure (non-manifold or inconsistently oriented).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include "read/double_coordinates.hpp"
+#include "read/header_checks.hpp"
+#include "read/readers.hpp"
+
+namespace posetween::scene::readers {
+namespace {
+
+struct om_traits : OpenMesh::DefaultTraits {
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+  typedef OpenMesh::Vec2d TexCoord2D;
+};
+using om_mesh = OpenMesh::PolyMesh_ArrayKernelT<om_traits>;
+
+/// What the file promises before OpenMesh reads it.
+struct promises {
+  declared_counts counts;  // PLY, OFF headers
+};
+
+promises check_before_reading(const std::string& path, mesh_format format, std::uint64_t size) {
+  promises p;
+  if (format == mesh_format::ply) p.counts = check_ply_header(path, size);
+  if (format == mesh_format::off) p.counts = check_off_header(path, size);
+  if (format == mesh_format::stl) check_stl(path, size);
+  return p;
+}
+
+void load(const std::string& path, mesh_format format, om_mesh& m, OpenMesh::IO::Options& opt) {
+  m.request_vertex_status();
+  m.request_vertex_normals();
+  m.request_vertex_texcoords2D();
+  m.request_halfedge_texcoords2D();
+  opt += OpenMesh::IO::Options::VertexNormal;
+  opt += OpenMesh::IO::Options::VertexTexCoord;
+  opt += OpenMesh::IO::Options::FaceTexCoord;
+  if (!OpenMesh::IO::read_mesh(m, path, opt))
+    fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
+}
+
+/// The file's own vertices, in order, and where each OpenMesh vertex maps.
+struct vertex_map {
+  std::vector<om_mesh::VertexHandle> kept;  // the file's vertices
+  std::vector<std::uint32_t> remap;         // OpenMesh vertex -> file vertex
+  std::size_t duplicates = 0;
+};
+
+/// Vertices OpenMesh duplicated for faces it could not add carry the
+/// fixed_nonmanifold status; they are appended when the face is read, so in
+/// an OBJ that interleaves vertices and faces they sit between the file's
+/// own. Keeps the file's vertices in order and maps each duplicate back to
+/// the file vertex at its position.
+vertex_map map_duplicates(const std::string& path, om_mesh& m) {
+  vertex_map out;
+  out.remap.resize(m.n_vertices());
+  out.kept.reserve(m.n_vertices());
+  std::vector<std::size_t> duplicates;
+  std::map<std::array<double, 3>, std::uint32_t> at;
+  for (auto v : m.vertices()) {
+    if (m.status(v).fixed_nonmanifold()) {
+      duplicates.push_back(std::size_t(v.idx()));
+      continue;
+    }
+    const auto& p = m.point(v);
+    out.remap[std::size_t(v.idx())] = std::uint32_t(out.kept.size());
+    at.emplace(std::array<double, 3>{p[0], p[1], p[2]}, std::uint32_t(out.kept.size()));
+    out.kept.push_back(v);
+  }
+  for (const std::size_t i : duplicates) {
+    const auto& p = m.point(om_mesh::VertexHandle(int(i)));
+    const auto it = at.find({p[0], p[1], p[2]});
+    if (it == at.end()) fail(path, "OpenMesh duplicated a vertex it could not map back");
+    out.remap[i] = it->second;
+  }
+  out.duplicates = duplicates.size();
+  return out;
+}
+
+mesh copy_vertices(om_mesh& m, const vertex_map& vm, const OpenMesh::IO::Options& opt) {
+  mesh out;
+  const std::size_t n = vm.kept.size();
+  out.positions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = m.point(vm.kept[i]);
+    out.positions[i] = vec3d(p[0], p[1], p[2]);
+  }
+  if (opt.vertex_has_normal()) {
+    out.normals.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& v = m.normal(vm.kept[i]);
+      out.normals[i] = vec3d(v[0], v[1], v[2]);
+    }
+  }
+  if (opt.vertex_has_texcoord()) {
+    out.texcoords.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& t = m.texcoord2D(vm.kept[i]);
+      out.texcoords[i] = glm::dvec2(t[0], t[1]);
+    }
+  }
+  return out;
+}
+
+/// The faces in file order, over the file's vertices, with per-corner UVs
+/// where they differ from the vertex UVs (seams).
+void copy_faces(om_mesh& m, const vertex_map& vm, const OpenMesh::IO::Options& opt, mesh& out) {
+  out.face_sizes.reserve(m.n_faces());
+  out.face_indices.reserve(m.n_faces() * 3);
+  const bool corners = opt.face_has_texcoord();
+  bool seams = false;
+  for (auto f : m.faces()) {
+    std::uint32_t k = 0;
+    for (auto h : m.fh_range(f)) {  // the face's corners, in the file's order
+      const std::uint32_t v = vm.remap[std::size_t(m.to_vertex_handle(h).idx())];
+      out.face_indices.push_back(v);
+      if (corners) {
+        const auto& t = m.texcoord2D(h);
+        out.corner_texcoords.emplace_back(t[0], t[1]);
+        seams |= out.texcoords.size() > v && (out.texcoords[v].x != t[0] || out.texcoords[v].y != t[1]);
+      }
+      ++k;
+    }
+    out.face_sizes.push_back(k);
+  }
+  if (!seams) out.corner_texcoords.clear();  // per-vertex UVs say it all
+}
+
+/// What OpenMesh read against what the file promised.
+void check_counts(const std::string& path, const promises& p, const mesh& m) {
+  const std::uint64_t nv = m.positions.size(), nf = m.face_sizes.size();
+  const auto& c = p.counts;
+  if (c.vertices && (nv != *c.vertices || (c.faces && nf != *c.faces))) {
+    // OpenMesh stops at a "nan" or "inf" in ASCII data: say so rather than "truncated".
+    if (const auto word = non_finite_word(path)) fail(path, "has a non-finite coordinate ('" + *word + "')");
+    fail(path, "truncated or corrupt: the header declares " + std::to_string(*c.vertices) + " vertices and " +
+                   std::to_string(c.faces.value_or(0)) + " faces, but " + std::to_string(nv) + " vertices and " +
+                   std::to_string(nf) + " faces could be read");
+  }
+}
+
+/// Full double precision where OFF's text has it; the float values
+/// OpenMesh read confirm that the scan found the same vertices in order.
+void restore_double_precision(const std::string& path, mesh_format format, mesh& m) {
+  const std::size_t nv = m.positions.size();
+  std::vector<vec3d> exact;
+  if (format == mesh_format::off) exact = scan_off(path, nv);
+  if (exact.size() != nv) return;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const vec3d d = exact[i] - m.positions[i];
+    const double scale = std::abs(exact[i].x) + std::abs(exact[i].y) + std::abs(exact[i].z) + 1e-30;
+    if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1e-6 * scale) return;
+  }
+  m.positions = std::move(exact);
+}
+
+}  // namespace
+
+scene_data read_openmesh(const std::string& path, mesh_format format, std::uint64_t size) {
+  // OpenMesh's own logs would reach the caller's stderr: every failure it
+  // sees is reported by this reader, in its words.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] {
+    ::omlog().disable();
+    ::omout().disable();
+    ::omerr().disable();
+  });
+  promises promised = check_before_reading(path, format, size);
+  om_mesh m;
+  OpenMesh::IO::Options opt;
+  load(path, format, m, opt);
+  const vertex_map vm = map_duplicates(path, m);
+  scene_data out;
+  out.geometry = copy_vertices(m, vm, opt);
+  copy_faces(m, vm, opt, out.geometry);
+  if (vm.duplicates)
+    out.warnings.push_back(std::to_string(vm.duplicates) +
+                           " vertices of non-manifold or inconsistently oriented faces were merged back");
+  check_counts(path, promised, out.geometry);
+  out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
+  restore_double_precision(path, format, out.geometry);
+  return out;
+}
+
+}  // namespace posetween::scene::readers

@@ -1,0 +1,312 @@
+#include "write/encode_gltf_scene.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <tuple>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <nlohmann/json.hpp>
+
+#include <posetween/quat.hpp>
+
+#include "write/gltf_file.hpp"
+
+namespace posetween::scene {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) { throw io_error(path + ": " + why); }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot read it again to write the animation");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::uint32_t u32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+/// START's JSON and, for a GLB, its BIN chunk.
+struct document {
+  json doc;
+  std::string bin;
+  bool has_bin = false;
+};
+
+document load(const std::string& path) {
+  const std::string bytes = slurp(path);
+  document d;
+  try {
+    if (bytes.size() >= 20 && u32(bytes, 0) == 0x46546C67u) {  // "glTF"
+      const std::uint32_t jlen = u32(bytes, 12);
+      if (20ull + jlen > bytes.size()) fail(path, "truncated GLB");
+      d.doc = json::parse(bytes.begin() + 20, bytes.begin() + 20 + jlen);
+      const std::size_t b = 20 + jlen;
+      if (b + 8 <= bytes.size() && u32(bytes, b + 4) == 0x004E4942u) {
+        const std::uint32_t blen = u32(bytes, b);
+        if (b + 8ull + blen > bytes.size()) fail(path, "truncated GLB");
+        d.bin = bytes.substr(b + 8, blen);
+        d.has_bin = true;
+      }
+    } else {
+      d.doc = json::parse(bytes);
+    }
+  } catch (const json::exception& e) {
+    fail(path, std::string("not valid glTF JSON: ") + e.what());
+  }
+  return d;
+}
+
+/// A relative URI of START, made to resolve from the output's directory.
+std::string relocate(const std::string& uri, const fs::path& from_dir, const fs::path& to_dir) {
+  if (uri.rfind("data:", 0) == 0 || uri.find("://") != std::string::npos || uri.empty() || uri[0] == '/') return uri;
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(from_dir / uri, ec);
+  const fs::path rel = fs::relative(target, fs::weakly_canonical(to_dir, ec), ec);
+  return ec || rel.empty() ? uri : rel.generic_string();
+}
+
+void relocate_uris(json& doc, const fs::path& from_dir, const fs::path& to_dir) {
+  for (const char* key : {"buffers", "images"})
+    if (doc.contains(key) && doc[key].is_array())
+      for (auto& item : doc[key])
+        if (item.is_object() && item.contains("uri") && item["uri"].is_string())
+          item["uri"] = relocate(item["uri"].get<std::string>(), from_dir, to_dir);
+}
+
+/// Translation, rotation and scale of an affine matrix; false if it shears
+/// (no TRS form). Files store rotation matrices in float, orthonormal to
+/// about 1e-7 only: a shear below 1e-5 is rounding, not a shear.
+bool decompose(const glm::dmat4& m, vec3d& t, posetween::quatd& r, vec3d& s) {
+  t = vec3d(m[3]);
+  glm::dmat3 a(m);
+  for (int c = 0; c < 3; ++c) s[c] = posetween::detail::norm(vec3d(a[c]));
+  if (glm::determinant(a) < 0) s.x = -s.x;
+  if (!(std::abs(s.x) > 0 && std::abs(s.y) > 0 && std::abs(s.z) > 0)) return false;
+  glm::dmat3 rot(a[0] / s.x, a[1] / s.y, a[2] / s.z);
+  r = posetween::quatd::from_matrix(rot);
+  const glm::dmat3 back = r.matrix();
+  double err = 0;
+  for (int c = 0; c < 3; ++c) err = std::max(err, posetween::detail::norm(vec3d(back[c] - rot[c])));
+  return err <= 1e-5;
+}
+
+/// Appends bytes to the animation's buffer (4-aligned) and returns a view.
+struct appender {
+  json& doc;
+  std::string& data;
+  int buffer;
+  int view(const void* bytes, std::size_t n) {
+    while (data.size() % 4) data.push_back('\0');
+    const std::size_t offset = data.size();
+    data.append(static_cast<const char*>(bytes), n);
+    doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", offset}, {"byteLength", n}});
+    return int(doc["bufferViews"].size()) - 1;
+  }
+  int accessor(const std::vector<float>& v, const char* type, std::size_t width, bool bounds) {
+    json a = {{"bufferView", view(v.data(), v.size() * sizeof(float))},
+              {"componentType", 5126},
+              {"count", v.size() / width},
+              {"type", type}};
+    if (bounds) {
+      json lo = json::array(), hi = json::array();
+      for (std::size_t c = 0; c < width; ++c) {
+        float mn = v[c], mx = v[c];
+        for (std::size_t i = c; i < v.size(); i += width) mn = std::min(mn, v[i]), mx = std::max(mx, v[i]);
+        lo.push_back(mn);
+        hi.push_back(mx);
+      }
+      a["min"] = lo;
+      a["max"] = hi;
+    }
+    doc["accessors"].push_back(a);
+    return int(doc["accessors"].size()) - 1;
+  }
+};
+
+std::string unbase64(const std::string& in) {
+  std::string out;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (const char c : in) {
+    int v = -1;
+    if (c >= 'A' && c <= 'Z') v = c - 'A';
+    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9') v = c - '0' + 52;
+    else if (c == '+') v = 62;
+    else if (c == '/') v = 63;
+    if (v < 0) continue;
+    acc = (acc << 6) | std::uint32_t(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(char((acc >> bits) & 0xFF));
+    }
+  }
+  return out;
+}
+
+/// For a GLB: START's BIN chunk and its data-URI buffers, one after the
+/// other, as the new BIN chunk (buffer 0); external buffers keep their
+/// URIs. The buffer views are renumbered and shifted to match.
+std::string pack_into_bin(json& doc, const document& d, const std::string& path) {
+  std::string bin;
+  json buffers = json::array({json::object()});
+  std::vector<std::pair<int, std::size_t>> where;  // old buffer -> (new buffer, offset)
+  for (const auto& b : doc["buffers"]) {
+    const std::string uri = b.is_object() && b.contains("uri") && b["uri"].is_string() ? b["uri"].get<std::string>() : "";
+    const bool data_uri = uri.rfind("data:", 0) == 0;
+    if (uri.empty() || data_uri) {
+      while (bin.size() % 4) bin.push_back('\0');
+      where.emplace_back(0, bin.size());
+      if (data_uri) {
+        const auto comma = uri.find(',');
+        if (comma == std::string::npos) fail(path, "a buffer's data URI has no data");
+        bin += unbase64(uri.substr(comma + 1));
+      } else {
+        bin += d.bin;
+      }
+    } else {
+      where.emplace_back(int(buffers.size()), 0);
+      buffers.push_back(b);
+    }
+  }
+  for (auto& v : doc["bufferViews"]) {
+    const int old = v.value("buffer", 0);
+    if (old < 0 || std::size_t(old) >= where.size()) fail(path, "a buffer view refers to a missing buffer");
+    v["buffer"] = where[std::size_t(old)].first;
+    if (where[std::size_t(old)].first == 0) v["byteOffset"] = v.value("byteOffset", std::size_t(0)) + where[std::size_t(old)].second;
+  }
+  doc["buffers"] = buffers;
+  return bin;
+}
+
+/// Each node's local transform at each frame: W_parent(t)^-1 W(t), with
+/// W(t) = motion(t) W(0) for moving parts and W_parent(t) L(0) otherwise.
+std::vector<std::vector<glm::dmat4>> local_transforms(const std::vector<scene_node>& nodes, const scene_motion& m) {
+  const std::size_t frames = m.times.size();
+  std::vector<std::vector<glm::dmat4>> world(nodes.size()), local(nodes.size());
+  // Parents come before children in a depth-first visit; nodes are indexed
+  // as in the file, so walk until every reachable node is done.
+  std::vector<bool> done(nodes.size(), false);
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (done[n]) continue;
+      const int p = nodes[n].parent;
+      if (p >= 0 && !done[std::size_t(p)]) continue;
+      world[n].resize(frames);
+      local[n].resize(frames);
+      for (std::size_t k = 0; k < frames; ++k) {
+        const glm::dmat4 parent = p >= 0 ? world[std::size_t(p)][k] : glm::dmat4(1.0);
+        world[n][k] = m.motions[n].empty() ? parent * nodes[n].local : m.motions[n][k].matrix() * nodes[n].world;
+        local[n][k] = m.motions[n].empty() ? nodes[n].local : glm::inverse(parent) * world[n][k];
+      }
+      done[n] = progress = true;
+    }
+  }
+  return local;
+}
+
+bool moves(const std::vector<glm::dmat4>& local, const glm::dmat4& start) {
+  for (const auto& m : local)
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (std::abs(m[c][r] - start[c][r]) > 1e-12 * (1 + std::abs(start[c][r]))) return true;
+  return false;
+}
+
+}  // namespace
+
+void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
+                       const scene_motion& motion, const std::string& output_path) {
+  document d = load(start_path);
+  json& doc = d.doc;
+  relocate_uris(doc, fs::path(start_path).parent_path(), fs::absolute(output_path).parent_path());
+  for (const char* key : {"accessors", "bufferViews", "buffers", "animations"})
+    if (!doc.contains(key)) doc[key] = json::array();
+
+  // The animation's bytes: in the GLB's BIN chunk (buffer 0), or a buffer
+  // of its own (a data URI in .gltf, the BIN chunk in a GLB written from a
+  // .gltf).
+  std::string data;
+  int buffer = 0;
+  if (binary) {
+    data = pack_into_bin(doc, d, start_path);
+  } else {
+    if (d.has_bin) {  // a GLB's chunk goes into the .gltf as a data URI
+      doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(d.bin);
+    }
+    doc["buffers"].push_back(json::object());
+    buffer = int(doc["buffers"].size()) - 1;
+  }
+  appender add{doc, data, buffer};
+
+  std::vector<float> times;
+  for (const double t : motion.times) times.push_back(float(t));
+  const int input = add.accessor(times, "SCALAR", 1, true);
+  json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
+  const auto local = local_transforms(nodes, motion);
+  // Nothing moves: the mesh nodes still get (constant) keys, so that the
+  // animation lasts its frames (a render of a still scene, a camera path).
+  bool any = false;
+  for (std::size_t n = 0; n < nodes.size(); ++n) any = any || (!local[n].empty() && moves(local[n], nodes[n].local));
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (local[n].empty() || (any ? !moves(local[n], nodes[n].local) : nodes[n].mesh < 0)) continue;
+    std::vector<float> tr, ro;
+    posetween::quatd previous{0, 0, 0, 1};
+    for (std::size_t k = 0; k < local[n].size(); ++k) {
+      vec3d t, s;
+      posetween::quatd q;
+      if (!decompose(local[n][k], t, q, s))
+        fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
+                              ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
+      if (k > 0 && dot(q, previous) < 0) q = -q;  // one hemisphere, for engines that interpolate components
+      previous = q;
+      tr.insert(tr.end(), {float(t.x), float(t.y), float(t.z)});
+      ro.insert(ro.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+    }
+    json& node = doc["nodes"][n];
+    if (node.contains("matrix")) {  // animated nodes must use TRS
+      vec3d t, s;
+      posetween::quatd q;
+      decompose(nodes[n].local, t, q, s);
+      node.erase("matrix");
+      node["translation"] = {t.x, t.y, t.z};
+      node["rotation"] = {q.x, q.y, q.z, q.w};
+      node["scale"] = {s.x, s.y, s.z};
+    }
+    for (const auto& [values, path, width] : {std::tuple{&tr, "translation", 3}, std::tuple{&ro, "rotation", 4}}) {
+      anim["samplers"].push_back({{"input", input},
+                                  {"output", add.accessor(*values, width == 3 ? "VEC3" : "VEC4", std::size_t(width), false)},
+                                  {"interpolation", "LINEAR"}});
+      anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", n}, {"path", path}}}});
+    }
+  }
+  // First: Blender plays only the first animation of a file.
+  doc["animations"].insert(doc["animations"].begin(), anim);
+  while (data.size() % 4) data.push_back('\0');
+  doc["buffers"][std::size_t(buffer)]["byteLength"] = data.size();
+  if (!binary) doc["buffers"][std::size_t(buffer)]["uri"] = "data:application/octet-stream;base64," + base64(data);
+
+  if (!binary) {
+    put(doc.dump());
+    return;
+  }
+  const around_buffer a = glb_around(output_path, doc.dump(), data.size());
+  put(a.before);
+  put(data);
+  put(a.after);
+}
+
+}  // namespace posetween::scene

@@ -1,0 +1,227 @@
+#include "write/write_frames.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "write/encode_gltf.hpp"
+#include "write/encode_gltf_scene.hpp"
+#include "write/obj_template.hpp"
+#include "match/parts.hpp"
+
+namespace posetween::scene {
+namespace {
+
+/// One animated node per rigid body: its own vertices about its pivot,
+/// computed from the plan as the encoder writes them.
+animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t b, const output_spec& spec) {
+  const body& bd = plan.bodies()[b];
+  animated_node a;
+  const bool whole = plan.bodies().size() == 1;
+  if (whole) {
+    a.topology = &start;
+  } else {
+    a.name = bd.name;
+    std::vector<std::uint32_t> faces;
+    for (const std::size_t p : bd.parts) faces.insert(faces.end(), plan.parts()[p].faces.begin(), plan.parts()[p].faces.end());
+    std::sort(faces.begin(), faces.end());
+    a.own = std::make_shared<const mesh>(submesh(start, bd.vertices, faces));
+    a.topology = a.own.get();
+  }
+  a.layout = make_gltf_layout(*a.topology);
+  a.local_position = [&plan, b](std::size_t i) { return plan.local_position(b, i); };
+  a.morph_targets = plan.morph_target_count(b);
+  a.displacement = [&plan, b](std::size_t t, std::size_t i) { return plan.morph_target(b, t, i); };
+  std::vector<double> weights;
+  for (long k = spec.first; k <= spec.last; ++k) {
+    const rigidd p = plan.pose(b, k);
+    a.keys.times.push_back(double(k) / spec.fps);
+    a.keys.translations.push_back(p.apply(bd.pivot));
+    a.keys.rotations.push_back(p.rotation);
+    if (a.morph_targets > 0) {
+      plan.morph_weights(k, weights);
+      a.keys.weights.insert(a.keys.weights.end(), weights.begin(), weights.end());
+    }
+  }
+  return a;
+}
+
+/// START's glTF document, its mesh nodes moved with their bodies.
+void write_scene_animation(const motion_plan& plan, const scene_data& start, const std::string& start_path,
+                           const output_spec& spec, output_set& outputs, const write_events& events) {
+  scene_motion motion;
+  motion.motions.resize(start.nodes.size());
+  for (long k = spec.first; k <= spec.last; ++k) motion.times.push_back(double(k) / spec.fps);
+  if (plan.by_hierarchy()) {  // every node follows its own track
+    for (std::size_t n = 0; n < start.nodes.size(); ++n)
+      for (long k = spec.first; k <= spec.last; ++k) motion.motions[n].push_back(plan.node_pose(n, k));
+  } else {  // mesh nodes move with their bodies; the rest keep their local transforms
+    for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+      const std::size_t b = plan.body_of(p);
+      auto& m = motion.motions[std::size_t(plan.parts()[p].node)];
+      for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
+    }
+  }
+  outputs.write_with(0, [&](const byte_sink& put) {
+    encode_gltf_scene(put, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
+  });
+  if (events.stop && events.stop()) throw interrupted_error("interrupted");
+}
+
+void write_animation(const motion_plan& plan, const mesh& start, const output_spec& spec, output_set& outputs,
+                     const write_events& events) {
+  std::vector<animated_node> nodes;
+  for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
+  outputs.write_with(0, [&](const byte_sink& put) {
+    encode_gltf_animation(put, spec.format == mesh_format::glb, spec.path, nodes);
+  });
+  if (events.stop && events.stop()) throw interrupted_error("interrupted");
+}
+
+/// Frames in parallel: each worker owns its buffers, so memory does not
+/// grow with the number of frames.
+class sequence_writer {
+ public:
+  sequence_writer(const motion_plan& plan, const mesh& start, const std::string& start_path, const output_spec& spec,
+                  output_set& outputs, const write_events& events)
+      : plan_(plan), start_(start), spec_(spec), outputs_(outputs), events_(events),
+        layout_(is_gltf(spec.format) ? make_gltf_layout(start) : gltf_layout{}),
+        count_(spec.last - spec.first + 1) {
+    if (spec.format == mesh_format::obj && spec.keep_obj_lines && format_of(start_path) == mesh_format::obj) {
+      obj_template t(start_path, start.positions.size(), spec.path);
+      if (t.worth_keeping()) template_.emplace(std::move(t));
+    }
+  }
+
+  void run() {
+    // A writer holds one frame's vertices (24 bytes a vertex, 48 with
+    // normals; its bytes go to the file in pieces): past 4 million
+    // vertices, one writer unless --threads says otherwise (such frames are
+    // bound by the disk anyway), so that the peak stays near the mesh's
+    // own size.
+    const bool large = start_.positions.size() > 4000000;
+    const unsigned hw = large ? 1u : std::max(1u, std::thread::hardware_concurrency());
+    const unsigned workers = unsigned(std::min<long>(spec_.threads ? spec_.threads : hw, count_));
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w) pool.emplace_back([this] { work(); });
+    while (done_ < count_ && !failed_ && !stopped_) {
+      try {  // a caller's callback that throws stops the writers first
+        if (events_.progress) events_.progress(done_, count_);
+        if (events_.stop && events_.stop()) stopped_ = true;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        if (!failed_) error_ = std::current_exception();
+        failed_ = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (next_ >= count_ + long(workers)) break;  // every worker has taken its last, empty turn
+    }
+    for (auto& t : pool) t.join();
+    if (failed_) std::rethrow_exception(error_);
+    if (events_.progress) events_.progress(done_, count_);
+    if (stopped_) throw interrupted_error("interrupted");
+  }
+
+ private:
+  void work() {
+    std::vector<vec3d> pos, nrm;
+    std::vector<posetween::mat3<double>> rotations;
+    std::string bytes;
+    for (;;) {
+      const long i = next_++;
+      if (i >= count_ || failed_ || stopped_) return;
+      if (events_.stop && events_.stop()) {
+        stopped_ = true;
+        return;
+      }
+      try {
+        plan_.frame(spec_.first + i, pos, nrm);
+        if (template_) {
+          rotations.clear();
+          for (std::size_t b = 0; b < plan_.bodies().size(); ++b)
+            rotations.push_back(plan_.pose(b, spec_.first + i).rotation.matrix());
+          const auto& owner = plan_.vertex_bodies();
+          outputs_.write_with(std::size_t(i), [&](const byte_sink& put) {
+            byte_stream out(bytes, &put);
+            template_->encode(out, pos, [&](std::uint32_t v) { return rotations[owner[v]]; }, spec_.numbers);
+          });
+        } else if (is_gltf(spec_.format)) {
+          outputs_.write_with(std::size_t(i), [&](const byte_sink& put) {
+            encode_gltf_frame(put, spec_.format == mesh_format::glb, outputs_.final_path(std::size_t(i)), start_,
+                              layout_, pos, nrm);
+          });
+        } else {
+          outputs_.write_with(std::size_t(i), [&](const byte_sink& put) {
+            byte_stream out(bytes, &put);
+            encode_mesh(out, spec_.format, start_, pos, nrm, spec_.numbers);
+          });
+        }
+        ++done_;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        if (!failed_) error_ = std::current_exception();
+        failed_ = true;
+        return;
+      }
+    }
+  }
+
+  const motion_plan& plan_;
+  const mesh& start_;
+  const output_spec& spec_;
+  output_set& outputs_;
+  const write_events& events_;
+  const gltf_layout layout_;
+  std::optional<obj_template> template_;
+  const long count_;
+  std::atomic<long> next_{0}, done_{0};
+  std::atomic<bool> failed_{false}, stopped_{false};
+  std::mutex error_mutex_;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+output_spec make_output_spec(const std::string& path) {
+  output_spec spec;
+  spec.path = path;
+  const auto format = format_of(path);
+  try {
+    spec.pattern = parse_pattern(path);
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(std::string("-o ") + e.what());
+  }
+  if (!format)
+    throw usage_error("-o '" + path + "': unsupported output extension (use .obj .ply .off .stl .glb with a " +
+                      "frame pattern such as frames/frame_%04d.obj, or anim.glb / anim.gltf)");
+  spec.format = *format;
+  if (!spec.pattern && !is_gltf(*format))
+    throw usage_error("-o '" + path + "': a " + name_of(*format) + " output needs a frame pattern such as frames/frame_%04d" +
+                      std::filesystem::path(path).extension().string() +
+                      " (one file per frame); only .glb/.gltf hold a whole animation");
+  return spec;
+}
+
+std::vector<std::string> output_paths(const output_spec& spec) {
+  if (!spec.pattern) return {spec.path};
+  std::vector<std::string> paths;
+  for (long k = spec.first; k <= spec.last; ++k) paths.push_back(spec.pattern->path(k + spec.start_number));
+  return paths;
+}
+
+void write_frames(const motion_plan& plan, const scene_data& start, const std::string& start_path, const output_spec& spec,
+                  output_set& outputs, const write_events& events) {
+  bool document = !spec.pattern && plan.parts().size() > 1 && !start.nodes.empty();
+  for (const part& p : plan.parts()) document = document && p.node >= 0;
+  if (document)
+    write_scene_animation(plan, start, start_path, spec, outputs, events);
+  else if (!spec.pattern)
+    write_animation(plan, start.geometry, spec, outputs, events);
+  else
+    sequence_writer(plan, start.geometry, start_path, spec, outputs, events).run();
+}
+
+}  // namespace posetween::scene
