@@ -31,6 +31,25 @@ endforeach()
 add_library(posetween_headers_self_contained OBJECT ${_pt_header_sources})
 target_link_libraries(posetween_headers_self_contained PRIVATE posetween::posetween posetween_warnings)
 
+# The scene library's public headers compile on their own with GLM alone:
+# OpenMesh, tinygltf and nlohmann stay inside the library.
+if(POSETWEEN_BUILD_SCENE)
+  file(GLOB _ps_headers RELATIVE "${PROJECT_SOURCE_DIR}/scene/include"
+       "${PROJECT_SOURCE_DIR}/scene/include/posetween/scene.hpp"
+       "${PROJECT_SOURCE_DIR}/scene/include/posetween/scene/*.hpp")
+  set(_ps_header_sources "")
+  foreach(header IN LISTS _ps_headers)
+    string(MAKE_C_IDENTIFIER "${header}" _id)
+    set(_src "${CMAKE_CURRENT_BINARY_DIR}/self_contained_scene/${_id}.cpp")
+    file(WRITE "${_src}.in" "#include <${header}>\n#include <${header}>\n")
+    configure_file("${_src}.in" "${_src}" COPYONLY)
+    list(APPEND _ps_header_sources "${_src}")
+  endforeach()
+  add_library(posetween_scene_headers_self_contained OBJECT ${_ps_header_sources})
+  target_include_directories(posetween_scene_headers_self_contained PRIVATE "${PROJECT_SOURCE_DIR}/scene/include")
+  target_link_libraries(posetween_scene_headers_self_contained PRIVATE posetween::posetween posetween_warnings)
+endif()
+
 # Users who build with strict warnings get none from the headers.
 add_executable(strict_warnings strict_warnings.cpp)
 target_link_libraries(strict_warnings PRIVATE posetween::posetween posetween_warnings)
@@ -67,7 +86,7 @@ set_tests_properties(path.scipy PROPERTIES LABELS unit)
 
 # The stages of tween_cli, each tested on its own (tests/tools).
 if(POSETWEEN_BUILD_TOOLS)
-  foreach(stage read_scene match motion_plan write_frames)
+  foreach(stage read_scene match motion_plan write_frames job)
     add_executable(${stage}_test tools/${stage}_test.cpp $<TARGET_OBJECTS:posetween_test_main>)
     target_link_libraries(${stage}_test PRIVATE posetween_scene_internals posetween_warnings Catch2::Catch2 Eigen3::Eigen)
     catch_discover_tests(${stage}_test TEST_PREFIX "${stage}: " PROPERTIES LABELS stages)

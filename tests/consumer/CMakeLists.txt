@@ -1,20 +1,27 @@
 # A project outside posetween that uses it, as a user would: either the
-# installed package (find_package) or the source tree (add_subdirectory).
+# installed package (find_package) or the source tree (add_subdirectory);
+# the header-only maths and the scene library (posetween::scene).
 cmake_minimum_required(VERSION 3.14)
 project(posetween_consumer LANGUAGES CXX)
 
 if(POSETWEEN_SOURCE_DIR)
+  set(POSETWEEN_BUILD_SCENE ON CACHE BOOL "" FORCE)
   add_subdirectory(${POSETWEEN_SOURCE_DIR} posetween)
   # Not the top-level project: posetween must not build its tests or tools.
   if(TARGET quat_test OR TARGET tween_cli)
     message(FATAL_ERROR "posetween built its tests or tools as a subproject")
   endif()
 else()
-  find_package(posetween CONFIG REQUIRED)
+  find_package(posetween CONFIG REQUIRED COMPONENTS scene)
   if(NOT posetween_VERSION VERSION_GREATER_EQUAL 0.1)
     message(FATAL_ERROR "unexpected posetween version ${posetween_VERSION}")
+  endif()
+  if(NOT posetween_scene_FOUND)
+    message(FATAL_ERROR "posetween's scene component was not found")
   endif()
 endif()
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE posetween::posetween)
+add_executable(scene_consumer scene_main.cpp)
+target_link_libraries(scene_consumer PRIVATE posetween::scene)

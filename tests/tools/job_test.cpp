@@ -1,0 +1,149 @@
+// The whole job through the public API (posetween::scene::run) and the
+// in-memory plan: the same frames, events, cancelling, errors by family.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <filesystem>
+
+#include <posetween/scene.hpp>
+
+#include "stage_util.hpp"
+
+using namespace posetween::scene;
+using stage_test::temp_dir;
+
+namespace {
+
+/// An L-shaped 3D body (no symmetry), as OBJ text, moved by x.
+std::string body_obj(const posetween::rigidd& x, std::vector<vec3d>* out = nullptr) {
+  const std::vector<vec3d> p{{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}, {0, 0, 0.5}, {2, 0, 0.7}};
+  std::string s;
+  char line[128];
+  for (const auto& v : p) {
+    const vec3d q = x.apply(v);
+    if (out) out->push_back(q);
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", q.x, q.y, q.z);
+    s += line;
+  }
+  return s + "f 1 2 3 4\nf 1 4 5 6\nf 1 2 8 7\n";
+}
+
+const posetween::rigidd moved{posetween::quatd::from_axis_angle({0.2, 1, 0.3}, 2.0), {10, -3, 2}};
+
+job two_poses(const temp_dir& d, const std::string& output, long frames) {
+  job j;
+  j.inputs = {d.file("a.obj", body_obj(posetween::rigidd::identity())), d.file("b.obj", body_obj(moved))};
+  j.output = d / output;
+  j.frames = frames;
+  j.precision = 17;
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("run: files, report and events", "[job]") {
+  temp_dir d;
+  job j = two_poses(d, "f/f%02d.obj", 7);
+  j.ease = parse_ease("in-out");
+  std::vector<std::string> infos;
+  long last_done = -1, last_total = -1;
+  events e;
+  e.info = [&](const std::string& m) { infos.push_back(m); };
+  e.progress = [&](long done, long total) { last_done = done, last_total = total; };
+  const report r = run(j, e);
+  REQUIRE(r.done);
+  CHECK(r.done->outputs.size() == 7);
+  CHECK(r.done->ease == "in-out");
+  CHECK(r.fit->rms < 1e-12);
+  CHECK(last_done == 7);
+  CHECK(last_total == 7);
+  REQUIRE(infos.size() == 2);
+  CHECK(infos.back().find("wrote 7 frames") == 0);
+  for (long k = 0; k < 7; ++k) CHECK(std::filesystem::exists(d / ("f/f0" + std::to_string(k) + ".obj")));
+  CHECK(r.to_json().find("\"frames\": 7") != std::string::npos);
+
+  SECTION("the in-memory plan gives the job's frames, and any time between them") {
+    std::vector<vec3d> a, b;
+    body_obj(posetween::rigidd::identity(), &a);
+    body_obj(moved, &b);
+    motion_settings how;
+    how.frames = 7;
+    how.ease = j.ease;
+    mesh m = read_scene(j.inputs[0]).geometry;
+    const plan p(m, {}, {a, b}, how);
+    std::vector<double> xyz(3 * p.vertex_count());
+    for (long k = 0; k < 7; ++k) {
+      p.positions(double(k), xyz.data());
+      const scene_data frame = read_scene(r.done->outputs[std::size_t(k)]);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        CHECK(xyz[3 * i] == frame.geometry.positions[i].x);  // 17 digits: the same doubles
+        CHECK(xyz[3 * i + 2] == frame.geometry.positions[i].z);
+      }
+    }
+    p.positions(6, xyz.data());
+    CHECK(xyz[3] == b[1].x);  // the last key is END's own vertices
+    const posetween::rigidd mid = p.body_pose(0, 2.5);
+    CHECK(mid.rotation.angle() > p.body_pose(0, 2).rotation.angle());
+    CHECK(mid.rotation.angle() < p.body_pose(0, 3).rotation.angle());
+  }
+}
+
+TEST_CASE("run: cancelled leaves nothing", "[job]") {
+  temp_dir d;
+  job j = two_poses(d, "c/f%02d.obj", 50);
+  std::atomic<int> polls{0};
+  events e;
+  e.cancelled = [&] { return ++polls > 3; };
+  CHECK_THROWS_AS(run(j, e), interrupted_error);
+  CHECK(!std::filesystem::exists(d / "c"));
+}
+
+TEST_CASE("run: errors by family and exit status", "[job]") {
+  temp_dir d;
+  job j = two_poses(d, "e/f%d.obj", 1);
+  try {
+    run(j);
+    FAIL("no error");
+  } catch (const usage_error& e) {
+    CHECK(e.exit_status() == 2);
+    CHECK(std::string(e.what()).find("-n: need at least 2 frames") == 0);
+  }
+  j.frames = 3;
+  j.inputs[1] = d.file("bent.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 3 0\nv 0 3 0\nv 0 0 0.5\nv 9 0 0.7\n"
+                                   "f 1 2 3 4\nf 1 4 5 6\nf 1 2 8 7\n");
+  report partial;
+  try {
+    run(j, {}, partial);
+    FAIL("no error");
+  } catch (const run_error& e) {
+    CHECK(e.exit_status() == 1);
+    CHECK(std::string(e.what()).find("not a rigid motion") != std::string::npos);
+  }
+  CHECK(partial.fit);  // the figures gathered before the failure
+  CHECK(!partial.done);
+  j.inputs[1] = d / "missing.obj";
+  CHECK_THROWS_AS(run(j), io_error);
+  CHECK(!std::filesystem::exists(d / "e"));
+}
+
+TEST_CASE("plan: bad meshes and settings are refused", "[job]") {
+  mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  motion_settings how;
+  how.frames = 4;
+  const std::vector<vec3d> a = m.positions;
+  CHECK_THROWS_AS(plan(m, {}, {a}, how), usage_error);
+  CHECK_THROWS_AS(plan(m, {}, {a, {{0, 0, 0}}}, how), io_error);
+  std::vector<vec3d> nan = a;
+  nan[2].y = std::nan("");
+  CHECK_THROWS_AS(plan(m, {}, {a, nan}, how), io_error);
+  std::vector<vec3d> bent = a;
+  bent[3].z = 2;
+  CHECK_THROWS_WITH(plan(m, {}, {a, bent}, how), Catch::Contains("pose 1: not a rigid motion of pose 0"));
+  part p;
+  p.name = "half";
+  p.vertices = {0, 1};
+  CHECK_THROWS_WITH(plan(m, {p}, {a, a}, how), Catch::Contains("vertex 2 is in no part"));
+  how.frames = 1;
+  CHECK_THROWS_AS(plan(m, {}, {a, a}, how), usage_error);
+}
