@@ -23,11 +23,11 @@ add_library(posetween_scene STATIC
   src/common/formats.cpp src/common/console.cpp
   src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
   src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp
-  src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp
+  src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/match_vertices.cpp
   src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/plan.cpp
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
   src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp
-  src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp)
+  src/job/options.cpp src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp)
 add_library(posetween::scene ALIAS posetween_scene)
 set_target_properties(posetween_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene
                       OUTPUT_NAME posetween_scene)

@@ -9,11 +9,8 @@
 // Exit status: 0 success, 1 failure (input, rigidity, writing), 2 usage,
 // 130/143 when interrupted by SIGINT/SIGTERM.
 
-#include <cmath>
 #include <csignal>
 #include <iostream>
-#include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +18,7 @@
 
 #include <posetween/scene/interrupts.hpp>
 #include <posetween/scene/job.hpp>
+#include <posetween/scene/options.hpp>
 #include <posetween/version.hpp>
 
 #include "progress_bar.hpp"
@@ -38,73 +36,21 @@ struct settings {
   bool json = false, quiet = false;
 };
 
-/// The comma-separated numbers of `text`, each read whole by `read` (as
-/// std::stod, std::stol); nothing if any item is not a number.
-template <class F> auto parse_list(const std::string& text, F&& read) -> std::optional<std::vector<decltype(read(text))>> {
-  std::vector<decltype(read(text))> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(read(item, &used));
-      if (used != item.size()) return std::nullopt;
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-  }
-  if (v.empty() || text.back() == ',') return std::nullopt;
-  return v;
-}
-const auto read_double = [](const std::string& s, std::size_t* used = nullptr) { return std::stod(s, used); };
-const auto read_long = [](const std::string& s, std::size_t* used = nullptr) { return std::stol(s, used); };
-
-/// "a,b,c" as integers; throws usage_error naming `option` otherwise.
-std::vector<long> parse_integers(const std::string& text, const std::string& option) {
-  if (text.empty()) return {};
-  const auto v = parse_list(text, read_long);
-  if (!v) throw ps::usage_error(option + ": '" + text + "' is not a comma-separated list of integers");
-  return *v;
-}
-
-std::optional<posetween::vec3<double>> parse_pivot(const std::string& s) {
-  if (s == "centroid") return std::nullopt;
-  if (s == "origin") return posetween::vec3<double>(0);
-  const auto v = parse_list(s, read_double);
-  if (!v || v->size() != 3 || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
-    throw ps::usage_error("--pivot: '" + s + "' is not centroid, origin or X,Y,Z");
-  return posetween::vec3<double>((*v)[0], (*v)[1], (*v)[2]);
-}
-
-std::optional<std::pair<long, long>> parse_range(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  const auto colon = s.find(':');
-  const auto a = colon == std::string::npos ? std::nullopt : parse_list(s.substr(0, colon), read_long);
-  const auto b = colon == std::string::npos ? std::nullopt : parse_list(s.substr(colon + 1), read_long);
-  if (!a || !b || a->size() != 1 || b->size() != 1 || s.find(',') != std::string::npos)
-    throw ps::usage_error("--frame-range: '" + s + "' is not A:B (frame indices, both included)");
-  return std::make_pair(a->front(), b->front());
-}
-
 /// The text options into the job's typed values.
 ps::job job_of(const settings& s) {
   ps::job j = s.job;
-  j.motion = s.motion == "screw" ? posetween::motion::screw : posetween::motion::decoupled;
-  j.interp = s.interp == "smooth" ? posetween::path_kind::smooth : posetween::path_kind::linear;
-  j.ends = s.ends == "natural" ? posetween::end_condition::natural : posetween::end_condition::chord;
-  j.key_frames = parse_integers(s.key_frames, "--key-frames");
+  j.motion = ps::parse_motion(s.motion);
+  j.interp = ps::parse_interp(s.interp);
+  j.ends = ps::parse_end_condition(s.ends);
+  j.key_frames = ps::parse_integers(s.key_frames, "--key-frames");
   j.ease = ps::parse_ease(s.ease);
-  j.turns = parse_integers(s.turns, "--turns");
-  j.pivot = parse_pivot(s.pivot);
-  j.frame_range = parse_range(s.frame_range);
-  j.parts = s.parts == "whole" ? ps::parts_mode::whole
-            : s.parts == "components" ? ps::parts_mode::components : ps::parts_mode::automatic;
-  j.match_parts = s.match_parts == "name"      ? ps::part_matching::name
-                  : s.match_parts == "order"   ? ps::part_matching::order
-                  : s.match_parts == "nearest" ? ps::part_matching::nearest : ps::part_matching::automatic;
-  j.match = s.match == "index" ? ps::vertex_matching::index
-            : s.match == "geometry" ? ps::vertex_matching::geometry : ps::vertex_matching::automatic;
-  j.symmetry = s.symmetry == "smallest" ? ps::symmetry_rule::smallest : ps::symmetry_rule::error;
+  j.turns = ps::parse_integers(s.turns, "--turns");
+  j.pivot = ps::parse_pivot(s.pivot);
+  j.frame_range = ps::parse_frame_range(s.frame_range);
+  j.parts = ps::parse_parts(s.parts);
+  j.match_parts = ps::parse_match_parts(s.match_parts);
+  j.match = ps::parse_match(s.match);
+  j.symmetry = ps::parse_symmetry(s.symmetry);
   return j;
 }
 

@@ -4,6 +4,7 @@
 #include <future>
 
 #include <posetween/fit.hpp>
+#include <posetween/scene/options.hpp>
 
 #include "match/match_geometry.hpp"
 #include "match/parts.hpp"
@@ -107,15 +108,6 @@ matched_pose match_scene_pose(const job& j, vertex_matching match, const scene_p
     } catch (const io_error&) {
       throw index_error;
     }
-  }
-}
-
-const char* name_of(part_matching how) {
-  switch (how) {
-    case part_matching::name: return "name";
-    case part_matching::order: return "order";
-    case part_matching::nearest: return "nearest";
-    default: return "auto";
   }
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include <posetween/scene/job.hpp>
+#include <posetween/scene/options.hpp>
 
 #include "common/console.hpp"
 #include "job/poses.hpp"
@@ -44,9 +45,6 @@ void describe_fits(const motion_plan& plan, std::size_t vertices, const teller& 
              fmt(fit.rms, 3) + " (tolerance " + fmt(plan.tolerance(), 3) + ")");
   }
 }
-
-const char* name_of(posetween::motion m) { return m == posetween::motion::screw ? "screw" : "decoupled"; }
-const char* name_of(posetween::path_kind k) { return k == posetween::path_kind::smooth ? "smooth" : "linear"; }
 
 run_figures run_figures_of(const job& j, const motion_plan& plan, const output_spec& spec,
                            std::vector<std::string> finals) {

@@ -52,49 +52,7 @@ std::vector<int> turns_of(const motion_settings& m, std::size_t keys) {
   return out;
 }
 
-/// The comma-separated numbers of `text`; nothing if any is not a number.
-bool read_numbers(const std::string& text, std::vector<double>& out) {
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', at), text.size());
-    const std::string item = text.substr(at, comma - at);
-    try {
-      std::size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size()) return false;
-    } catch (const std::exception&) {
-      return false;
-    }
-    at = comma + 1;
-  }
-  return true;
-}
-
 }  // namespace
-
-ease_spec parse_ease(const std::string& e) {
-  using posetween::easingd;
-  ease_spec out;
-  out.name = e;
-  if (e == "linear") out.curve = easingd::linear();
-  else if (e == "ease") out.curve = easingd::ease();
-  else if (e == "in" || e == "ease-in") out.curve = easingd::ease_in();
-  else if (e == "out" || e == "ease-out") out.curve = easingd::ease_out();
-  else if (e == "in-out" || e == "ease-in-out") out.curve = easingd::ease_in_out();
-  else {
-    const std::string prefix = "cubic-bezier:";
-    const std::string bad = "--ease: '" + e + "' is not linear, ease, in, out, in-out or cubic-bezier:X1,Y1,X2,Y2";
-    std::vector<double> v;
-    if (e.compare(0, prefix.size(), prefix) != 0 || !read_numbers(e.substr(prefix.size()), v)) throw usage_error(bad);
-    for (const double x : v)
-      if (!std::isfinite(x)) throw usage_error(bad);
-    if (v.size() != 4) throw usage_error(bad);
-    if (!(v[0] >= 0 && v[0] <= 1 && v[2] >= 0 && v[2] <= 1))
-      throw usage_error("--ease: " + e + ": X1 and X2 must lie in [0, 1] (as in CSS), or time would run backwards");
-    out.curve = easingd::cubic_bezier(v[0], v[1], v[2], v[3]);
-  }
-  return out;
-}
 
 plan_settings plan_settings_of(const motion_settings& m, std::size_t keys) {
   if (m.frames < 2) throw usage_error("-n: need at least 2 frames (the start and the end), got " + std::to_string(m.frames));

@@ -180,8 +180,9 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
 
 matched_pose match_by_geometry(const scene_data& start, const std::string& start_path, scene_data&& pose,
                                const std::string& pose_path, const geometry_options& options,
-                               std::vector<std::string>& warnings, std::vector<std::string>& notes) {
-  const geometry_match g = match_geometry(start.geometry, start_path, pose.geometry, pose_path, options);
+                               std::vector<std::string>& warnings, std::vector<std::string>& notes,
+                               geometry_match* found) {
+  geometry_match g = match_geometry(start.geometry, start_path, pose.geometry, pose_path, options);
   if (g.welded)
     notes.push_back(pose_path + ": vertices welded to match: " + std::to_string(pose.geometry.positions.size()) + " -> " +
                     std::to_string(g.welded->second) + " distinct (" + start_path + ": " +
@@ -197,6 +198,7 @@ matched_pose match_by_geometry(const scene_data& start, const std::string& start
                     " lands on its surface within rms " + fmt(g.surface->first, 3) + ", max " + fmt(g.surface->second, 3));
     matched_pose out{pose_path, {}, {}};
     for (const vec3d& p : start.geometry.positions) out.positions.push_back(g.transform.apply(p));
+    if (found) *found = std::move(g);
     return out;
   }
   matched_pose out{pose_path, std::vector<vec3d>(g.partner.size()), {}};
@@ -206,6 +208,7 @@ matched_pose match_by_geometry(const scene_data& start, const std::string& start
     out.positions[i] = pose.geometry.positions[g.partner[i]];
     if (normals) out.normals[i] = pose.geometry.normals[g.partner[i]];
   }
+  if (found) *found = std::move(g);
   return out;
 }
 

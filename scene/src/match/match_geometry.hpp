@@ -59,7 +59,8 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
 /// weld) to `notes`.
 matched_pose match_by_geometry(const scene_data& start, const std::string& start_path, scene_data&& pose,
                                const std::string& pose_path, const geometry_options& options,
-                               std::vector<std::string>& warnings, std::vector<std::string>& notes);
+                               std::vector<std::string>& warnings, std::vector<std::string>& notes,
+                               geometry_match* found = nullptr);
 
 /// A scene of parts in START's vertex order, each pair of parts (paired by
 /// name or order, pair_parts) matched by geometry on its own.
