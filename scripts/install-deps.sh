@@ -28,6 +28,7 @@ packages=(build-essential cmake pkg-config
           libglm-dev libopenmesh-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev
           libnanoflann-dev    # the kd-tree of posetween/match_rigid.hpp
           catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy
+          python3-dev python3-venv python3-pip   # the Python package (pip install .)
           assimp-testmodels   # outside models for the tests (Khronos glTF samples)
           libclang-rt-14-dev) # FuzzedDataProvider.h, for the fuzz targets' replay tests
 # Node.js runs the glTF validator in the tests; keep a Node the machine already has.

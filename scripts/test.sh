@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds posetween with warnings as errors and runs every test; then builds
-# the tests again with AddressSanitizer and UBSan and runs them too.
+# the tests again with AddressSanitizer and UBSan and runs them too; then
+# builds the Python package and runs its tests with numpy 2.x and with
+# Debian's numpy 1.24, and checks its type stubs with mypy.
 # Assumes scripts/install-deps.sh has run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,3 +21,12 @@ cmake --build build/sanitize -j "$jobs"
 # render tests run Blender: both run once above, not again here.
 ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" \
       -LE "consumer|render"
+
+# The Python package (scripts/python-env.sh: one wheel, two environments),
+# its tests against tween_cli's own output and scipy, and its stubs.
+bash scripts/python-env.sh
+for venv in .venv .venv-np1; do
+  TWEEN_CLI="$PWD/build/test/tools/tween_cli" "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
+done
+.venv/bin/python -m mypy --strict --cache-dir=/dev/null examples/python/tween_poses.py
+.venv/bin/python examples/python/tween_poses.py build/test/python-example
