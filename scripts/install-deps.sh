@@ -30,6 +30,7 @@ packages=(build-essential cmake pkg-config
           catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy
           python3-dev python3-venv python3-pip   # the Python package (pip install .)
           assimp-testmodels   # outside models for the tests (Khronos glTF samples)
+          mono-devel          # the C# binding's tests (mcs, mono)
           libclang-rt-14-dev) # FuzzedDataProvider.h, for the fuzz targets' replay tests
 # Node.js runs the glTF validator in the tests; keep a Node the machine already has.
 command -v node >/dev/null || packages+=(nodejs)
