@@ -9,6 +9,7 @@ The maths (numpy in and out):
 
 The pipeline (tween_cli's, through the same C++ library):
     read        one pose file as arrays
+    Plan        the motion through K poses of one mesh, asked at any time (vertices, body poses)
     animate     every frame of the motion through K poses of one mesh, as an array
     tween       the whole tween_cli job on files: writes the same bytes, returns its report
 
@@ -27,6 +28,7 @@ from ._core import (  # noqa: F401
     InputError,
     OutputError,
     Path,
+    Plan,
     UsageError,
     animate,
     fit_rigid,
@@ -39,7 +41,7 @@ from ._core import (  # noqa: F401
 __version__: str = _core.__version__
 
 __all__ = [
-    "Error", "UsageError", "InputError", "OutputError", "PosetweenWarning", "FitResult", "Path",
+    "Error", "UsageError", "InputError", "OutputError", "PosetweenWarning", "FitResult", "Path", "Plan",
     "fit_rigid", "slerp", "interpolate", "match", "read", "animate", "tween", "__version__",
 ]
 

@@ -2,7 +2,9 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <deque>
+#include <memory>
 #include <map>
 #include <mutex>
 
@@ -135,11 +137,9 @@ std::vector<ps::part> parts_of_labels(py::handle labels, std::size_t vertices) {
   return parts;
 }
 
-py::array_t<double> animate(py::handle poses, long frames, py::handle key_frames, const std::string& interp,
-                            const std::string& ease, py::handle turns, const std::string& motion, py::handle pivot,
-                            double tolerance, const std::string& end_condition, py::handle parts) {
+/// The poses of animate and Plan: K (V, 3) arrays, checked, and their names.
+std::vector<std::vector<vec3d>> poses_of(py::handle poses, std::vector<std::string>& names) {
   std::vector<std::vector<vec3d>> keys;
-  std::vector<std::string> names;
   for (const auto& p : poses) {
     const std::string name = "poses[" + std::to_string(keys.size()) + "]";
     const points pts = points_arg(p, name.c_str());
@@ -149,25 +149,64 @@ py::array_t<double> animate(py::handle poses, long frames, py::handle key_frames
     names.push_back(name);
   }
   if (keys.size() < 2) throw ps::usage_error("poses: need at least 2 poses, got " + std::to_string(keys.size()));
-  ps::motion_settings how;
-  motion_of(how, frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition);
-  ps::mesh start;
-  start.positions = keys[0];
-  std::vector<ps::part> labelled = parts_of_labels(parts, start.positions.size());
-  const std::size_t v = start.positions.size();
+  return keys;
+}
+
+/// The in-memory plan (posetween::scene::plan), built off the GIL.
+struct plan_object {
+  std::shared_ptr<ps::plan> p;
+  std::size_t vertices = 0;
+
+  plan_object(py::handle poses, long frames, py::handle key_frames, const std::string& interp, const std::string& ease,
+              py::handle turns, const std::string& motion, py::handle pivot, double tolerance,
+              const std::string& end_condition, py::handle parts) {
+    std::vector<std::string> names;
+    std::vector<std::vector<vec3d>> keys = poses_of(poses, names);
+    ps::motion_settings how;
+    motion_of(how, frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition);
+    ps::mesh start;
+    start.positions = keys[0];
+    vertices = start.positions.size();
+    std::vector<ps::part> labelled = parts_of_labels(parts, vertices);
+    run_interruptibly([&](const std::atomic<bool>&) {
+      p = std::make_shared<ps::plan>(std::move(start), std::move(labelled), std::move(keys), how, names);
+    });
+    for (const auto& w : p->warnings()) warn(w);
+  }
+  void check_time(double t) const {
+    if (!std::isfinite(t)) bad("t", "is not finite");
+  }
+  py::array_t<double> positions(double t) const {
+    check_time(t);
+    py::array_t<double> out({py::ssize_t(vertices), py::ssize_t(3)});
+    double* data = out.mutable_data();
+    {
+      py::gil_scoped_release unlocked;
+      p->positions(t, data);
+    }
+    return out;
+  }
+  py::array_t<double> pose(double t, std::size_t body) const {
+    check_time(t);
+    if (body >= p->body_count()) bad("body", std::to_string(body) + " is past the " + std::to_string(p->body_count()) + " bodies");
+    return matrix_of(p->body_pose(body, t));
+  }
+};
+
+py::array_t<double> animate(py::handle poses, long frames, py::handle key_frames, const std::string& interp,
+                            const std::string& ease, py::handle turns, const std::string& motion, py::handle pivot,
+                            double tolerance, const std::string& end_condition, py::handle parts) {
   if (frames < 2) throw ps::usage_error("frames: need at least 2 frames (the start and the end), got " + std::to_string(frames));
+  const plan_object plan(poses, frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition, parts);
+  const std::size_t v = plan.vertices;
   py::array_t<double> out({py::ssize_t(frames), py::ssize_t(v), py::ssize_t(3)});
   double* data = out.mutable_data();
-  std::vector<std::string> warnings;
   run_interruptibly([&](const std::atomic<bool>& cancel) {
-    const ps::plan plan(std::move(start), std::move(labelled), std::move(keys), how, names);
-    warnings = plan.warnings();
     for (long k = 0; k < frames; ++k) {
       if (cancel) throw ps::interrupted_error("interrupted");
-      plan.positions(double(k), data + std::size_t(k) * v * 3);
+      plan.p->positions(double(k), data + std::size_t(k) * v * 3);
     }
   });
-  for (const auto& w : warnings) warn(w);
   return out;
 }
 
@@ -236,7 +275,8 @@ target in source's order; symmetries; transform (4, 4); rms; max_error; notes.)"
         py::arg("interp") = "linear", py::arg("ease") = "linear", py::arg("turns") = py::none(),
         py::arg("motion") = "decoupled", py::arg("pivot") = py::none(), py::arg("tolerance") = 1e-4,
         py::arg("end_condition") = "chord", py::arg("parts") = py::none(),
-        R"(Every frame of the rigid motion through K poses of one mesh, as tween_cli computes it.
+        R"(Every frame of the rigid motion through K poses of one mesh, as tween_cli computes it (a Plan's
+frames 0 to N - 1).
 
 poses: K >= 2 arrays (V, 3) of the same vertices in the same order.
 frames: N >= K; frame k is at t = k / (N - 1).
@@ -249,6 +289,37 @@ parts: optional (V,) integer labels; each label is a rigid part with its own mot
 Returns (N, V, 3) float64; the frame at each key is that key's vertices exactly.
 Raises UsageError for options that cannot work, InputError for poses that are not one
 rigid motion (naming the pose and the rms); Ctrl-C raises KeyboardInterrupt.)");
+  py::class_<plan_object>(m, "Plan", R"(The motion through K poses of one mesh, planned once and asked at any time.
+
+The same plan as animate's and tween_cli's: every part fitted at every key (Horn), parts
+that move together gathered into rigid bodies, one path per body. Arguments as animate's.)")
+      .def(py::init<py::handle, long, py::handle, const std::string&, const std::string&, py::handle,
+                    const std::string&, py::handle, double, const std::string&, py::handle>(),
+           py::arg("poses"), py::arg("frames") = 2, py::arg("key_frames") = py::none(), py::arg("interp") = "linear",
+           py::arg("ease") = "linear", py::arg("turns") = py::none(), py::arg("motion") = "decoupled",
+           py::arg("pivot") = py::none(), py::arg("tolerance") = 1e-4, py::arg("end_condition") = "chord",
+           py::arg("parts") = py::none())
+      .def("positions", &plan_object::positions, py::arg("t"),
+           "Every vertex at frame time t (0 to frames - 1, whole or not): (V, 3); a key's frame gives its own vertices.")
+      .def("pose", &plan_object::pose, py::arg("t"), py::arg("body") = 0,
+           "Body `body`'s rigid motion at frame time t, START's coordinates to the world: (4, 4).")
+      .def_property_readonly("bodies", [](const plan_object& o) { return o.p->body_count(); }, "number of rigid bodies")
+      .def_property_readonly("part_bodies", [](const plan_object& o) {
+        std::vector<std::size_t> b;
+        for (std::size_t i = 0; i < o.p->part_count(); ++i) b.push_back(o.p->body_of(i));
+        return b;
+      }, "the body of each part (parts in the order of their labels' first vertex)")
+      .def_property_readonly("frames", [](const plan_object& o) { return o.p->frames(); })
+      .def_property_readonly("key_frames", [](const plan_object& o) {
+        std::vector<long> k;
+        for (std::size_t j = 0; j < o.p->key_count(); ++j) k.push_back(o.p->key_frame(j));
+        return k;
+      }, "the frame of each key")
+      .def_property_readonly("rms", [](const plan_object& o) { return o.p->figures().rms; },
+                             "the worst rms of any part's fit at any key, in the poses' units")
+      .def_property_readonly("tolerance", [](const plan_object& o) { return o.p->figures().tolerance; },
+                             "the absolute tolerance: the relative one times START's bounding-box diagonal")
+      .def_property_readonly("warnings", [](const plan_object& o) { return o.p->warnings(); });
   m.def("_tween", &tween, py::arg("inputs"), py::arg("output"), py::arg("frames"), py::arg("options"),
         py::arg("verbose"), py::arg("progress"));
 }

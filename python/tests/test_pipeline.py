@@ -266,3 +266,25 @@ def test_ctrl_c_stops_tween_and_leaves_nothing(tmp_path):
     assert rest.strip() == "interrupted False"
     assert p.returncode == 0
     assert sorted(os.listdir(tmp_path)) == ["a.ply", "b.ply", "go"]  # no output, no temporary file
+
+
+def test_plan_at_any_time():
+    a, _ = body(40, 8)
+    rots = [Rotation.from_rotvec(v) for v in ([0, 0, 0], [0.5, 0.2, 0.1], [1.2, -0.4, 0.9])]
+    keys = [r.apply(a) + t for r, t in zip(rots, ([0, 0, 0], [3, 1, 0], [5, -2, 4]))]
+    plan = pt.Plan(keys, frames=21, key_frames=[0, 8, 20], interp="smooth", ease="in-out")
+    assert plan.frames == 21 and plan.key_frames == [0, 8, 20] and plan.bodies == 1 and plan.rms < 1e-12
+    for k, f in zip(keys, plan.key_frames):
+        assert np.array_equal(plan.positions(f), k)
+    frames = pt.animate(keys, frames=21, key_frames=[0, 8, 20], interp="smooth", ease="in-out")
+    for f in (3, 11, 19):
+        assert np.array_equal(plan.positions(f), frames[f])
+    # between frames: the body's pose moves START onto the positions (no residual: exact poses)
+    for t in (0.25, 7.5, 13.125):
+        m = plan.pose(t)
+        assert np.allclose(a @ m[:3, :3].T + m[:3, 3], plan.positions(t), atol=1e-9)
+    with pytest.raises(ValueError, match="body: 1 is past the 1 bodies"):
+        plan.pose(1.0, body=1)
+    labels = np.r_[np.zeros(20, int), np.ones(20, int)]
+    two = pt.Plan([keys[0], keys[1]], parts=labels)
+    assert two.part_bodies == [0, 0] and two.bodies == 1  # parts that move together are one body
