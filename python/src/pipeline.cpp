@@ -159,9 +159,14 @@ struct plan_object {
 
   plan_object(py::handle poses, long frames, py::handle key_frames, const std::string& interp, const std::string& ease,
               py::handle turns, const std::string& motion, py::handle pivot, double tolerance,
-              const std::string& end_condition, py::handle parts) {
+              const std::string& end_condition, py::handle parts, py::handle given_names = py::none()) {
     std::vector<std::string> names;
     std::vector<std::vector<vec3d>> keys = poses_of(poses, names);
+    if (!given_names.is_none()) {
+      const auto n = given_names.cast<std::vector<std::string>>();
+      if (n.size() != names.size()) bad("names", std::to_string(n.size()) + " names for " + std::to_string(names.size()) + " poses");
+      names = n;
+    }
     ps::motion_settings how;
     motion_of(how, frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition);
     ps::mesh start;
@@ -292,13 +297,13 @@ rigid motion (naming the pose and the rms); Ctrl-C raises KeyboardInterrupt.)");
   py::class_<plan_object>(m, "Plan", R"(The motion through K poses of one mesh, planned once and asked at any time.
 
 The same plan as animate's and tween_cli's: every part fitted at every key (Horn), parts
-that move together gathered into rigid bodies, one path per body. Arguments as animate's.)")
+that move together gathered into rigid bodies, one path per body. Arguments as animate's; names: what messages call each pose (default poses[0], poses[1], ...).)")
       .def(py::init<py::handle, long, py::handle, const std::string&, const std::string&, py::handle,
-                    const std::string&, py::handle, double, const std::string&, py::handle>(),
+                    const std::string&, py::handle, double, const std::string&, py::handle, py::handle>(),
            py::arg("poses"), py::arg("frames") = 2, py::arg("key_frames") = py::none(), py::arg("interp") = "linear",
            py::arg("ease") = "linear", py::arg("turns") = py::none(), py::arg("motion") = "decoupled",
            py::arg("pivot") = py::none(), py::arg("tolerance") = 1e-4, py::arg("end_condition") = "chord",
-           py::arg("parts") = py::none())
+           py::arg("parts") = py::none(), py::arg("names") = py::none())
       .def("positions", &plan_object::positions, py::arg("t"),
            "Every vertex at frame time t (0 to frames - 1, whole or not): (V, 3); a key's frame gives its own vertices.")
       .def("pose", &plan_object::pose, py::arg("t"), py::arg("body") = 0,
