@@ -30,3 +30,21 @@ for venv in .venv .venv-np1; do
 done
 .venv/bin/python -m mypy --strict --cache-dir=/dev/null examples/python/tween_poses.py
 .venv/bin/python examples/python/tween_poses.py build/test/python-example
+
+# The Blender add-on, when Blender is installed (CI installs it): its zip,
+# installed as a user installs it, against tween_cli's frames; then undo and
+# the panel under Xvfb (Blender's undo needs a window).
+if command -v blender >/dev/null; then
+  bash scripts/build-blender-addon.sh
+  user_scripts="$(mktemp -d)"
+  trap 'rm -rf "$user_scripts"' EXIT
+  BLENDER_USER_SCRIPTS="$user_scripts" blender -b --factory-startup --python-exit-code 1 \
+    -P tests/blender/test_addon.py -- dist/posetween_blender.zip build/test/tools/tween_cli build/test/blender-addon
+  if command -v xvfb-run >/dev/null; then
+    blender -b --factory-startup --python-expr \
+      "import bpy; bpy.ops.wm.save_as_mainfile(filepath='$PWD/build/test/blender-ui.blend')" >/dev/null
+    BLENDER_USER_SCRIPTS="$user_scripts" timeout 300 xvfb-run -a -s "-screen 0 1280x720x24" \
+      blender --factory-startup --enable-event-simulate build/test/blender-ui.blend \
+      -P tests/blender/test_ui.py -- dist/posetween_blender.zip build/test/blender-panel.png
+  fi
+fi

@@ -8,6 +8,8 @@
 #include <map>
 #include <mutex>
 
+#include <limits>
+
 #include <posetween/scene.hpp>
 
 #include "arrays.hpp"
@@ -152,10 +154,64 @@ std::vector<std::vector<vec3d>> poses_of(py::handle poses, std::vector<std::stri
   return keys;
 }
 
+/// Field `name` of a scene given as an object (pt.read's) or a dict.
+py::object field(py::handle scene, const char* name) {
+  if (py::isinstance<py::dict>(scene)) {
+    py::dict d = py::reinterpret_borrow<py::dict>(scene);
+    return d.contains(name) ? py::object(d[name]) : py::object(py::none());
+  }
+  return py::getattr(scene, name, py::none());
+}
+
+std::vector<std::uint32_t> index_list(py::handle obj, const std::string& name, std::size_t bound) {
+  std::vector<std::uint32_t> out;
+  if (obj.is_none()) return out;
+  const auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.ndim() != 1) bad(name, "expected a 1-D array of indices");
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    const std::int64_t v = a.data()[i];
+    if (v < 0 || std::uint64_t(v) >= bound) bad(name, "index " + std::to_string(v) + " is outside 0.." + std::to_string(bound - 1));
+    out.push_back(std::uint32_t(v));
+  }
+  return out;
+}
+
+/// A scene from Python: vertices, optional faces (face_sizes, face_indices)
+/// and parts [(name, vertex indices, face indices)].
+ps::scene_data scene_of(py::handle scene, const std::string& name) {
+  ps::scene_data s;
+  const points v = points_arg(field(scene, "vertices"), (name + ".vertices").c_str());
+  if (v.first_non_finite() >= 0) bad(name + ".vertices", "point " + std::to_string(v.first_non_finite()) + " holds a NaN or an infinity");
+  s.geometry.positions = v.to_vector();
+  const std::size_t nv = s.geometry.positions.size();
+  s.geometry.face_sizes = index_list(field(scene, "face_sizes"), name + ".face_sizes", std::numeric_limits<std::uint32_t>::max());
+  s.geometry.face_indices = index_list(field(scene, "face_indices"), name + ".face_indices", nv);
+  std::size_t corners = 0;
+  for (const auto k : s.geometry.face_sizes) corners += k;
+  if (corners != s.geometry.face_indices.size())
+    bad(name + ".face_indices", std::to_string(s.geometry.face_indices.size()) + " corners, but face_sizes adds up to " + std::to_string(corners));
+  py::object parts = field(scene, "parts");
+  if (!parts.is_none())
+    for (const auto& t : parts) {
+      const auto tup = t.cast<py::tuple>();
+      if (tup.size() < 2) bad(name + ".parts", "each part is (name, vertex indices[, face indices])");
+      ps::part p;
+      p.name = tup[0].cast<std::string>();
+      p.vertices = index_list(tup[1], name + ".parts", nv);
+      if (tup.size() > 2) p.faces = index_list(tup[2], name + ".parts", s.geometry.face_sizes.size());
+      s.parts.push_back(std::move(p));
+    }
+  if (s.parts.empty()) s.parts.push_back(ps::whole_part(s.geometry, name));
+  return s;
+}
+
 /// The in-memory plan (posetween::scene::plan), built off the GIL.
 struct plan_object {
   std::shared_ptr<ps::plan> p;
   std::size_t vertices = 0;
+  std::vector<std::string> notes;
+
+  plan_object() = default;
 
   plan_object(py::handle poses, long frames, py::handle key_frames, const std::string& interp, const std::string& ease,
               py::handle turns, const std::string& motion, py::handle pivot, double tolerance,
@@ -177,6 +233,34 @@ struct plan_object {
       p = std::make_shared<ps::plan>(std::move(start), std::move(labelled), std::move(keys), how, names);
     });
     for (const auto& w : p->warnings()) warn(w);
+  }
+  static plan_object from_scenes(py::handle scenes, py::handle names, const std::string& parts,
+                                 const std::string& match_parts, const std::string& match, const std::string& symmetry,
+                                 long frames, py::handle key_frames, const std::string& interp, const std::string& ease,
+                                 py::handle turns, const std::string& motion, py::handle pivot, double tolerance,
+                                 const std::string& end_condition) {
+    std::vector<ps::scene_data> in;
+    std::vector<std::string> n;
+    if (!names.is_none()) n = names.cast<std::vector<std::string>>();
+    for (const auto& sc : scenes) {
+      if (n.size() <= in.size()) n.push_back("scenes[" + std::to_string(in.size()) + "]");
+      in.push_back(scene_of(sc, n[in.size()]));
+    }
+    if (n.size() != in.size()) bad("names", std::to_string(n.size()) + " names for " + std::to_string(in.size()) + " scenes");
+    ps::motion_settings how;
+    motion_of(how, frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition);
+    ps::matching_settings m;
+    m.parts = ps::parse_parts(parts);
+    m.match_parts = ps::parse_match_parts(match_parts);
+    m.match = ps::parse_match(match);
+    m.symmetry = ps::parse_symmetry(symmetry);
+    plan_object out;
+    out.vertices = in.empty() ? 0 : in[0].geometry.positions.size();
+    run_interruptibly([&](const std::atomic<bool>&) {
+      out.p = std::make_shared<ps::plan>(ps::plan::from_scenes(std::move(in), n, how, m, &out.notes));
+    });
+    for (const auto& w : out.p->warnings()) warn(w);
+    return out;
   }
   void check_time(double t) const {
     if (!std::isfinite(t)) bad("t", "is not finite");
@@ -304,6 +388,19 @@ that move together gathered into rigid bodies, one path per body. Arguments as a
            py::arg("ease") = "linear", py::arg("turns") = py::none(), py::arg("motion") = "decoupled",
            py::arg("pivot") = py::none(), py::arg("tolerance") = 1e-4, py::arg("end_condition") = "chord",
            py::arg("parts") = py::none(), py::arg("names") = py::none())
+      .def_static("from_scenes", &plan_object::from_scenes, py::arg("scenes"), py::arg("names") = py::none(),
+                  py::arg("parts") = "auto", py::arg("match_parts") = "auto", py::arg("match") = "auto",
+                  py::arg("symmetry") = "error", py::arg("frames") = 2, py::arg("key_frames") = py::none(),
+                  py::arg("interp") = "linear", py::arg("ease") = "linear", py::arg("turns") = py::none(),
+                  py::arg("motion") = "decoupled", py::arg("pivot") = py::none(), py::arg("tolerance") = 1e-4,
+                  py::arg("end_condition") = "chord",
+                  R"(The plan of K scenes of parts, paired as tween_cli pairs files.
+
+scenes: K scenes (pt.read's, or dicts) with vertices (V, 3), optionally face_sizes and
+    face_indices, and parts [(name, vertex indices, face indices)] (none: the whole).
+names: what messages call each scene (default scenes[0], ...).
+parts, match_parts, match, symmetry: tween_cli's --parts, --match-parts, --match, --symmetry.
+The other keywords as Plan's. Vertices are START's (scenes[0]) order.)")
       .def("positions", &plan_object::positions, py::arg("t"),
            "Every vertex at frame time t (0 to frames - 1, whole or not): (V, 3); a key's frame gives its own vertices.")
       .def("pose", &plan_object::pose, py::arg("t"), py::arg("body") = 0,
@@ -324,7 +421,14 @@ that move together gathered into rigid bodies, one path per body. Arguments as a
                              "the worst rms of any part's fit at any key, in the poses' units")
       .def_property_readonly("tolerance", [](const plan_object& o) { return o.p->figures().tolerance; },
                              "the absolute tolerance: the relative one times START's bounding-box diagonal")
-      .def_property_readonly("warnings", [](const plan_object& o) { return o.p->warnings(); });
+      .def_property_readonly("warnings", [](const plan_object& o) { return o.p->warnings(); })
+      .def_property_readonly("notes", [](const plan_object& o) { return o.notes; },
+                             "what the matching did (the rule auto chose, welds), as tween_cli says it")
+      .def_property_readonly("part_names", [](const plan_object& o) {
+        std::vector<std::string> n;
+        for (const auto& r : o.p->parts()) n.push_back(r.name);
+        return n;
+      }, "START's parts, in order");
   m.def("_tween", &tween, py::arg("inputs"), py::arg("output"), py::arg("frames"), py::arg("options"),
         py::arg("verbose"), py::arg("progress"));
 }

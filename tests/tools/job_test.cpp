@@ -147,3 +147,47 @@ TEST_CASE("plan: bad meshes and settings are refused", "[job]") {
   how.frames = 1;
   CHECK_THROWS_AS(plan(m, {}, {a, a}, how), usage_error);
 }
+
+TEST_CASE("plan::from_scenes pairs parts as a job does", "[job]") {
+  // two parts (a triangle and a tetrahedron), END lists them the other way round
+  const auto scene_of = [](const posetween::rigidd& xa, const posetween::rigidd& xb, bool swapped) {
+    const std::vector<vec3d> a{{0, 0, 0}, {1, 0, 0}, {0, 2, 0}}, b{{5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 3}};
+    scene_data s;
+    std::vector<std::pair<std::string, std::vector<vec3d>>> parts{{"tri", {}}, {"tet", {}}};
+    for (const auto& p : a) parts[0].second.push_back(xa.apply(p));
+    for (const auto& p : b) parts[1].second.push_back(xb.apply(p));
+    if (swapped) std::swap(parts[0], parts[1]);
+    for (const auto& [name, points] : parts) {
+      part pt;
+      pt.name = name;
+      for (const auto& p : points) {
+        pt.vertices.push_back(std::uint32_t(s.geometry.positions.size()));
+        s.geometry.positions.push_back(p);
+      }
+      s.parts.push_back(pt);
+    }
+    return s;
+  };
+  const posetween::rigidd id = posetween::rigidd::identity();
+  const posetween::rigidd xa{posetween::quatd::from_axis_angle({0, 0, 1}, 0.5), {1, 2, 3}};
+  const posetween::rigidd xb{posetween::quatd::from_axis_angle({1, 0, 0}, 1.0), {-4, 0, 0}};
+  motion_settings how;
+  how.frames = 5;
+  matching_settings m;
+  m.match_parts = part_matching::name;
+  std::vector<std::string> notes;
+  const plan p = plan::from_scenes({scene_of(id, id, false), scene_of(xa, xb, true)}, {"start", "end"}, how, m, &notes);
+  CHECK(p.body_count() == 2);
+  REQUIRE(p.part_count() == 2);
+  CHECK(p.parts()[0].name == "tri");
+  CHECK(p.body_pose(p.body_of(0), 4).rotation.angle() == Approx(0.5));
+  CHECK(p.body_pose(p.body_of(1), 4).rotation.angle() == Approx(1.0));
+  std::vector<double> xyz(3 * p.vertex_count());
+  p.positions(4, xyz.data());
+  const vec3d moved = xb.apply({5, 0, 3});
+  CHECK(xyz[3 * 6] == moved.x);  // the tetrahedron's last vertex, in START's order, exactly END's
+  REQUIRE(!notes.empty());
+  CHECK(notes.back() == "2 parts, matched by name");
+  m.match_parts = part_matching::order;  // by order the shapes differ: refused
+  CHECK_THROWS_AS(plan::from_scenes({scene_of(id, id, false), scene_of(xa, xb, true)}, {"start", "end"}, how, m), io_error);
+}

@@ -129,11 +129,15 @@ matched_pose match_parts_of(const job& j, poses& out, scene_data&& pose, std::si
 }  // namespace
 
 poses read_poses(const job& j, const teller& say) {
+  std::vector<std::future<scene_data>> reading = read_all(j.inputs);
+  return match_poses(j, say, [&reading](std::size_t i) { return reading[i].get(); });
+}
+
+poses match_poses(const job& j, const teller& say, const std::function<scene_data(std::size_t)>& next) {
   poses out;
   std::string used;
-  std::vector<std::future<scene_data>> reading = read_all(j.inputs);
   for (std::size_t i = 0; i < j.inputs.size(); ++i) {
-    scene_data pose = reading[i].get();
+    scene_data pose = next(i);
     for (const auto& w : pose.warnings) say.warn(j.inputs[i] + ": " + w);
     if (i > 0) out.nodes.push_back(pose.nodes);
     if (i == 0) {

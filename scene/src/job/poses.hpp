@@ -27,6 +27,10 @@ struct poses {
   std::vector<std::vector<scene_node>> nodes;  // of every pose after START (glTF)
 };
 
+/// Every pose file of the job read and matched.
 poses read_poses(const job& j, const teller& say);
+/// The same over scenes already read: `next(i)` gives pose i's scene (in
+/// order, once each); j.inputs name them.
+poses match_poses(const job& j, const teller& say, const std::function<scene_data(std::size_t)>& next);
 
 }  // namespace posetween::scene

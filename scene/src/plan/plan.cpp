@@ -1,5 +1,6 @@
 #include <posetween/scene/plan.hpp>
 
+#include "job/poses.hpp"
 #include "job/report_figures.hpp"
 #include "job/settings.hpp"
 #include "match/match.hpp"
@@ -64,6 +65,28 @@ plan::plan(mesh start, std::vector<part> parts, std::vector<std::vector<vec3d>> 
   std::vector<matched_pose> matched = matched_keys(keys, names, impl_->start.positions.size());
   impl_->motion.emplace(impl_->start, std::move(parts), std::move(matched), how, impl_->warnings);
   impl_->motion->check_rigidity();
+}
+
+plan plan::from_scenes(std::vector<scene_data> scenes, const std::vector<std::string>& names,
+                       const motion_settings& settings, const matching_settings& matching,
+                       std::vector<std::string>* notes) {
+  if (scenes.size() < 2) throw usage_error("need at least 2 key poses, got " + std::to_string(scenes.size()));
+  if (names.size() != scenes.size())
+    throw usage_error("names: " + std::to_string(names.size()) + " for " + std::to_string(scenes.size()) + " scenes");
+  job j;
+  static_cast<motion_settings&>(j) = settings;
+  static_cast<matching_settings&>(j) = matching;
+  j.inputs = names;
+  std::vector<std::string> warnings;
+  const teller say{[notes](const std::string& m) { if (notes) notes->push_back(m); },
+                   [&warnings](const std::string& m) { warnings.push_back(m); }};
+  poses in = match_poses(j, say, [&scenes](std::size_t i) { return std::move(scenes[i]); });
+  std::vector<std::vector<vec3d>> keys;
+  keys.push_back(in.start.geometry.positions);
+  for (std::size_t k = 1; k < in.keys.size(); ++k) keys.push_back(std::move(in.keys[k].positions));
+  plan p(std::move(in.start.geometry), std::move(in.parts), std::move(keys), settings, names);
+  p.impl_->warnings.insert(p.impl_->warnings.begin(), warnings.begin(), warnings.end());
+  return p;
 }
 
 plan::~plan() = default;

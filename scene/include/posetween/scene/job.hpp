@@ -27,8 +27,9 @@ namespace posetween::scene {
 
 /// One run of tween_cli, as typed values: every option it has. The motion
 /// options (frames, key frames, interpolation, easing, turns, pivot,
-/// tolerance) come from motion_settings.
-struct job : motion_settings {
+/// tolerance) come from motion_settings; --parts, --match-parts, --match
+/// and --symmetry from matching_settings.
+struct job : motion_settings, matching_settings {
   std::vector<std::string> inputs;  ///< P0 P1 [P2 ...]: START first
   std::string output;               ///< -o: a frame pattern (frames/f_%04d.obj) or anim.glb / anim.gltf
   double fps = 24;                  ///< --fps: frame k of an animated glTF is at k / fps seconds
@@ -36,10 +37,6 @@ struct job : motion_settings {
   std::optional<std::pair<long, long>> frame_range;  ///< --frame-range A:B (both included); nothing: every frame
   int precision = 0;                ///< --precision: digits in text formats; 0: shortest exact in float
   unsigned threads = 0;             ///< --threads: frame writers; 0: one per core
-  parts_mode parts = parts_mode::automatic;
-  part_matching match_parts = part_matching::automatic;
-  vertex_matching match = vertex_matching::automatic;
-  symmetry_rule symmetry = symmetry_rule::error;
 };
 
 /// What a running job tells its caller; every member is optional.

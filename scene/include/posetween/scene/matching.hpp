@@ -29,4 +29,12 @@ enum class symmetry_rule {
   smallest  ///< the symmetry that turns least, with a warning
 };
 
+/// How a job pairs the poses' parts and vertices.
+struct matching_settings {
+  parts_mode parts = parts_mode::automatic;
+  part_matching match_parts = part_matching::automatic;
+  vertex_matching match = vertex_matching::automatic;
+  symmetry_rule symmetry = symmetry_rule::error;
+};
+
 }  // namespace posetween::scene

@@ -22,6 +22,7 @@
 
 #include <posetween/fit.hpp>
 #include <posetween/scene/errors.hpp>
+#include <posetween/scene/matching.hpp>
 #include <posetween/scene/motion.hpp>
 #include <posetween/scene/report.hpp>
 #include <posetween/scene/types.hpp>
@@ -41,6 +42,16 @@ class plan {
   /// warnings().
   plan(mesh start, std::vector<part> parts, std::vector<std::vector<vec3d>> keys, const motion_settings& settings,
        std::vector<std::string> names = {});
+  /// The plan of scenes already in memory (START first), their parts and
+  /// vertices paired as a job pairs files' (--parts, --match-parts,
+  /// --match, --symmetry, with auto's fallbacks; `names` stand for the
+  /// file names in messages). What the matching says (the rule auto
+  /// chose, welds) goes to `notes`, if given; warnings to warnings().
+  /// Throws as the constructor does, and io_error for scenes whose parts
+  /// or vertices cannot be paired.
+  static plan from_scenes(std::vector<scene_data> scenes, const std::vector<std::string>& names,
+                          const motion_settings& settings, const matching_settings& matching,
+                          std::vector<std::string>* notes = nullptr);
   ~plan();
   plan(plan&&) noexcept;
   plan& operator=(plan&&) noexcept;

@@ -1,0 +1,145 @@
+"""The add-on's operators, their properties (named as tween_cli's options)
+and the sidebar panel with the live t slider."""
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
+
+from . import core
+
+INTERP = [("LINEAR", "Linear", "each segment as two poses would move"),
+          ("SMOOTH", "Smooth", "a C2 path through every key (no jerk at the middle keys)")]
+EASE = [("LINEAR", "Linear", ""), ("EASE", "Ease", "CSS ease"), ("IN", "In", "ease-in"),
+        ("OUT", "Out", "ease-out"), ("IN_OUT", "In-out", "ease-in-out")]
+MOTION = [("DECOUPLED", "Decoupled", "the centroid moves straight while the mesh turns about it"),
+          ("SCREW", "Screw", "rotation about one fixed axis plus a slide along it")]
+MATCH = [("AUTO", "Auto", "by index if that fits, else by geometry"), ("INDEX", "Index", "the same vertex order"),
+         ("GEOMETRY", "Geometry", "the correspondence found from the shapes")]
+MATCH_PARTS = [("AUTO", "Auto", "by name if the names agree, else by order"),
+               ("NAME", "Name", "by object name (.001 suffixes ignored)"), ("ORDER", "Order", "by name order"),
+               ("NEAREST", "Nearest", "least total travel among objects of the same shape")]
+
+
+def motion_properties(cls):
+    """The motion properties every operator and the panel share."""
+    cls.__annotations__.update(
+        frame_start=IntProperty(name="Start frame", default=-1, min=-1, description="-1: the scene's"),
+        frame_end=IntProperty(name="End frame", default=-1, min=-1, description="-1: the scene's"),
+        key_frames=StringProperty(name="Key frames", default="",
+                                  description="the frame of each pose, comma-separated (scene frames); empty: evenly spaced"),
+        interp=EnumProperty(name="Interpolation", items=INTERP, default="LINEAR"),
+        ease=EnumProperty(name="Ease", items=EASE, default="LINEAR"),
+        turns=StringProperty(name="Turns", default="", description="extra full turns per segment, comma-separated"),
+        motion=EnumProperty(name="Motion", items=MOTION, default="DECOUPLED"),
+        match=EnumProperty(name="Match", items=MATCH, default="AUTO"),
+        tolerance=FloatProperty(name="Tolerance", default=1e-4, min=0.0, precision=6,
+                                description="largest rms of a fit, relative to the bounding-box diagonal"),
+        hide_keys=BoolProperty(name="Hide keys", default=True, description="hide the pose objects in viewport and render"),
+    )
+    return cls
+
+
+@motion_properties
+class POSETWEEN_OT_tween(bpy.types.Operator):
+    """Key the active object (START) through the other selected mesh objects (the poses, in name order)"""
+    bl_idname = "posetween.tween"
+    bl_label = "Tween selected"
+    bl_options = {"REGISTER", "UNDO"}
+    __annotations__ = {}
+
+    @classmethod
+    def poll(cls, context):
+        return context.mode == "OBJECT"
+
+    def execute(self, context):
+        try:
+            self.report({"INFO"}, core.tween_selected(context, self))
+        except core.TweenError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+@motion_properties
+class POSETWEEN_OT_tween_collections(bpy.types.Operator):
+    """Key every mesh object of the start collection through the key collections (an exploded view)"""
+    bl_idname = "posetween.tween_collections"
+    bl_label = "Tween collections"
+    bl_options = {"REGISTER", "UNDO"}
+    __annotations__ = {"start": StringProperty(name="Start", description="the collection that moves"),
+                       "keys": StringProperty(name="Keys", description="the key collections, comma-separated, in order"),
+                       "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO")}
+
+    @classmethod
+    def poll(cls, context):
+        return context.mode == "OBJECT"
+
+    def execute(self, context):
+        try:
+            self.report({"INFO"}, core.tween_collections(context, self))
+        except core.TweenError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+def slide(self, context):
+    error = None
+    try:
+        error = core.slider.apply(context, self)
+    except core.TweenError as e:
+        error = str(e)
+    self.slider_message = error or ""
+
+
+@motion_properties
+class POSETWEEN_settings(bpy.types.PropertyGroup):
+    __annotations__ = {"start": StringProperty(name="Start collection"),
+                       "keys": StringProperty(name="Key collections"),
+                       "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO"),
+                       "t": FloatProperty(name="t", min=0.0, max=1.0, default=0.0, update=slide,
+                                          description="pose the active object between START and the first other selected pose"),
+                       "slider_message": StringProperty()}
+
+
+SHARED = ("frame_start", "frame_end", "key_frames", "interp", "ease", "turns", "motion", "match", "tolerance", "hide_keys")
+
+
+class POSETWEEN_PT_panel(bpy.types.Panel):
+    bl_label = "posetween"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "posetween"
+
+    def draw(self, context):
+        s = context.scene.posetween
+        col = self.layout.column()
+        for name in SHARED:
+            col.prop(s, name)
+        op = col.operator(POSETWEEN_OT_tween.bl_idname)
+        for name in SHARED:
+            setattr(op, name, getattr(s, name))
+        col.separator()
+        col.prop(s, "start")
+        col.prop(s, "keys")
+        col.prop(s, "match_parts")
+        op = col.operator(POSETWEEN_OT_tween_collections.bl_idname)
+        for name in SHARED + ("start", "keys", "match_parts"):
+            setattr(op, name, getattr(s, name))
+        col.separator()
+        col.prop(s, "t", slider=True)
+        if s.slider_message:
+            col.label(text=s.slider_message, icon="ERROR")
+
+
+CLASSES = (POSETWEEN_settings, POSETWEEN_OT_tween, POSETWEEN_OT_tween_collections, POSETWEEN_PT_panel)
+
+
+def register():
+    for c in CLASSES:
+        bpy.utils.register_class(c)
+    bpy.types.Scene.posetween = PointerProperty(type=POSETWEEN_settings)
+
+
+def unregister():
+    del bpy.types.Scene.posetween
+    for c in reversed(CLASSES):
+        bpy.utils.unregister_class(c)
