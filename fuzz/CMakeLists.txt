@@ -23,6 +23,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   configure_file("${POSETWEEN_FUZZED_DATA_PROVIDER}" "${_fdp_include}/fuzzer/FuzzedDataProvider.h" COPYONLY)
 endif()
 
+# Every committed input runs within this many seconds in the replay tests
+# (a tenth of the fuzz gate's 10 s per-input timeout).
+set(POSETWEEN_REPLAY_BUDGET 1 CACHE STRING "seconds each committed fuzz input may take in the replay tests")
+
 foreach(target IN LISTS POSETWEEN_FUZZ_TARGETS)
   if(POSETWEEN_BUILD_FUZZERS)
     set(_exe fuzz_${target})
@@ -37,7 +41,7 @@ foreach(target IN LISTS POSETWEEN_FUZZ_TARGETS)
         list(APPEND _inputs "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${target}")
       endif()
     endforeach()
-    add_test(NAME fuzz.replay.${target} COMMAND ${_exe} ${_inputs})
+    add_test(NAME fuzz.replay.${target} COMMAND ${_exe} --budget ${POSETWEEN_REPLAY_BUDGET} ${_inputs})
     set_tests_properties(fuzz.replay.${target} PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
   if(_fdp_include)

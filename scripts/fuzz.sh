@@ -79,17 +79,27 @@ dict_of() {  # the target's dictionary in fuzz/dict, if it has one
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
-# 1. Replay every regression input.
+# 1. Replay every regression and corpus input, each within a tenth of the
+# 10 s per-input timeout (the gate is only deterministic when no input is
+# near it: a busy machine must not turn a slow input into a finding).
 status=0
+budget_ms=1000
 for t in "${targets[@]}"; do
-  reg="$root/fuzz/regressions/$t"
   files=()
-  [ -d "$reg" ] && while IFS= read -r -d '' f; do files+=("$f"); done < <(find "$reg" -type f -print0 | sort -z)
-  if [ ${#files[@]} -eq 0 ]; then echo "fuzz.sh: $t: no regression inputs"; continue; fi
+  for dir in "$root/fuzz/regressions/$t" "$root/fuzz/corpus/$t"; do
+    [ -d "$dir" ] && while IFS= read -r -d '' f; do files+=("$f"); done < <(find "$dir" -type f -print0 | sort -z)
+  done
+  if [ ${#files[@]} -eq 0 ]; then echo "fuzz.sh: $t: no committed inputs"; continue; fi
   if "$build/fuzz/fuzz_$t" -timeout=10 -rss_limit_mb=2048 "${files[@]}" >"$build/logs/$t.replay.log" 2>&1; then
-    echo "fuzz.sh: $t: ${#files[@]} regression inputs pass"
+    slowest="$(sed -n 's/^Executed \(.*\) in \([0-9]*\) ms$/\2 \1/p' "$build/logs/$t.replay.log" | sort -n | tail -n1)"
+    if [ -n "$slowest" ] && [ "${slowest%% *}" -gt "$budget_ms" ]; then
+      echo "fuzz.sh: $t: ${slowest#* } takes ${slowest%% *} ms, over the budget of $budget_ms ms (a tenth of the timeout)" >&2
+      status=1
+    else
+      echo "fuzz.sh: $t: ${#files[@]} committed inputs pass, the slowest in ${slowest%% *} ms"
+    fi
   else
-    echo "fuzz.sh: $t: a regression input fails; see $build/logs/$t.replay.log:" >&2
+    echo "fuzz.sh: $t: a committed input fails; see $build/logs/$t.replay.log:" >&2
     grep -E "^Running: |ERROR|FUZZ_CHECK|SUMMARY" "$build/logs/$t.replay.log" | tail -5 >&2
     status=1
   fi

@@ -395,3 +395,30 @@ TEST_CASE("path: 10,000 smooth keys", "[path]") {
   CHECK(rot <= 1e-12);
   CHECK(jump <= 1e-9);
 }
+
+TEST_CASE("path: the work of a smooth path is bounded", "[path]") {
+  // Found by the fuzzer (fuzz/regressions/path/large-turns-at-uneven-rates):
+  // thousands of extra turns made thousands of knots, each Newton iteration
+  // over all of them, up to 1,000 iterations: 0.93 s to build 6 keys.
+  const std::vector<rigidd> keys{rigidd::identity(), {quatd::from_axis_angle({0, 0, 1}, 1.0), {1, 0, 0}},
+                                 {quatd::from_axis_angle({1, 0, 0}, 2.0), {2, 0, 0}}};
+  const std::vector<double> times{0, 1, 30};
+  path_options<double> o;
+  o.kind = path_kind::smooth;
+  o.turns = {1500, -1500};  // about 6,000 knots: more than max_turn_knots
+  const auto refused = make_path(keys, times, o);
+  CHECK(refused.status() == path_status::too_many_turns);
+  CHECK(std::string(to_string(path_status::too_many_turns)) == "too_many_turns");
+  o.turns = {900, 3};  // about 1,800 knots: built, through its keys, within the work bound
+  const auto built = make_path(keys, times, o);
+  REQUIRE(built.status() == path_status::ok);
+  CHECK(built.knots() > 1800);
+  CHECK(std::size_t(built.iterations()) * built.knots() <= o.max_work);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    CHECK(angle_between(built.at(times[i]).rotation, keys[i].rotation) <= 1e-9);
+  // a linear path takes any number of turns (no knots)
+  o.kind = path_kind::linear;
+  o.turns = {1000000, -1000000};
+  CHECK(make_path(keys, times, o).status() == path_status::ok);
+  CHECK(make_path(keys, times, o).knots() == 0);
+}

@@ -40,6 +40,15 @@ template <class T> void check_path_at(const pt::pose_path<T>& path, T t) {
   FUZZ_CHECK(pt::detail::finite(path.pivot_acceleration(t)));
 }
 
+/// The work bound, as a count rather than a time (deterministic): a smooth
+/// path's knots within its keys and max_turn_knots, its Newton iterations
+/// within max_work / knots (at least 8) and max_iterations.
+template <class T> void check_work(const pt::pose_path<T>& path, const pt::path_options<T>& o) {
+  FUZZ_CHECK(path.knots() <= path.keys().size() + o.max_turn_knots);
+  FUZZ_CHECK(path.iterations() <= o.max_iterations);
+  FUZZ_CHECK(std::size_t(path.iterations()) * path.knots() <= std::max<std::size_t>(8 * path.knots(), o.max_work));
+}
+
 template <class T> void contract(FuzzedDataProvider& in) {
   const std::size_t k = in.ConsumeIntegralInRange<std::size_t>(2, 8);
   std::vector<pt::rigid<T>> keys;
@@ -52,6 +61,7 @@ template <class T> void contract(FuzzedDataProvider& in) {
   }
   const auto o = options<T>(in, k - 1, true);
   const auto path = pt::make_path(keys, times, o);
+  check_work(path, o);
   if (o.kind == pt::path_kind::smooth && o.segment_motion == pt::motion::screw && !path) return;
   // A known limit (fuzz/regressions/path): Newton's method for a smooth
   // path's key rates does not always converge when segments turn by large
@@ -84,6 +94,7 @@ template <class T> void robustness(FuzzedDataProvider& in) {
   auto o = options<T>(in, k > 0 ? k - 1 : 0, false);
   if (in.ConsumeBool()) o.pivot = any.vec<T>();
   const auto path = pt::make_path(keys, times, o);
+  check_work(path, o);
   if (!path) return;
   for (int j = 0; j < 4; ++j) (void)path.at(T(any()));
 }

@@ -6,6 +6,7 @@
 /// acceleration, are continuous at every key), with easing and extra turns
 /// per segment.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -39,7 +40,8 @@ enum class path_status {
   non_finite,            ///< a NaN or infinity in the keys, times or pivot
   turns_mismatch,        ///< `turns` is neither empty nor one per segment
   undefined_turn_axis,   ///< extra turns on a segment that does not rotate (no axis)
-  not_converged          ///< the smooth path's rates did not converge
+  not_converged,         ///< the smooth path's rates did not converge (within its work bound)
+  too_many_turns         ///< a smooth path's extra turns need more than max_turn_knots knots
 };
 
 /// A short English name of the status ("not_converged").
@@ -53,6 +55,7 @@ inline const char* to_string(path_status s) {
     case path_status::turns_mismatch: return "turns_mismatch";
     case path_status::undefined_turn_axis: return "undefined_turn_axis";
     case path_status::not_converged: return "not_converged";
+    case path_status::too_many_turns: return "too_many_turns";
   }
   return "unknown";
 }
@@ -80,6 +83,16 @@ template <class T> struct path_options {
   /// apart at times 1000 to 1 that take 158 (an iteration costs a few
   /// microseconds per key).
   int max_iterations = 1000;
+  /// A smooth path's bounded work. A segment that turns by more than pi
+  /// gets auxiliary knots (one per half turn), so its knots grow with its
+  /// extra turns: beyond max_turn_knots of them in all the path is refused
+  /// (too_many_turns; the keys themselves are not counted). Each Newton iteration costs a few block operations
+  /// per knot: iterations stop at max_work / knots (at least 8, at most
+  /// max_iterations), so that no path costs more than about max_work knot
+  /// iterations (measured: 250,000 take 40 ms here, 0.3 s in the fuzz
+  /// build).
+  std::size_t max_turn_knots = 4096;
+  std::size_t max_work = 250000;
 };
 
 template <class T> class pose_path;
@@ -97,6 +110,8 @@ template <class T> class pose_path;
 /// very different rates (2.3 rad in 0.14 s next to 1.2 rad in 10 s), the
 /// key rates may not converge; the status is then not_converged (scipy's
 /// RotationSpline stops after 10 steps and returns whatever it has).
+/// Work: bounded by options.max_knots and options.max_work (a smooth path
+/// with thousands of extra turns is refused, not built for seconds).
 template <class T>
 pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& times,
                        const path_options<T>& options = {});
@@ -113,6 +128,9 @@ template <class T> class pose_path {
   explicit operator bool() const { return status_ == path_status::ok; }
   /// Newton iterations a smooth path took (0 for a linear one).
   int iterations() const { return iterations_; }
+  /// Knots of a smooth path's rotation spline (the keys and the auxiliary
+  /// knots of segments that turn by more than pi; 0 for a linear path).
+  std::size_t knots() const { return rotation_.knots.size(); }
   const std::vector<rigid<T>>& keys() const { return keys_; }
 
   /// The pose at time t. Exactly key i at its time; for a linear path, on
@@ -227,6 +245,16 @@ pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& 
 
   // Smooth: the rotation spline over the keys plus auxiliary knots that cut
   // segments of more than a half turn, and the pivot's spline over the keys.
+  // Their number first: bounded before anything is allocated.
+  std::size_t knot_count = 1, turn_knots = 0;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const W angle = detail::norm(path.rotvec_[i]);
+    const W parts = angle > detail::pi<W>() ? std::ceil(angle / detail::pi<W>()) : W(1);
+    if (!(parts <= W(options.max_turn_knots) + W(1))) return fail(path_status::too_many_turns);
+    knot_count += std::size_t(parts);
+    turn_knots += std::size_t(parts) - 1;
+    if (turn_knots > options.max_turn_knots) return fail(path_status::too_many_turns);
+  }
   std::vector<W> knots{path.times_[0]};
   path.first_knot_.push_back(0);
   std::vector<quat<W>> q{detail::widen<W>(keys[0].rotation)};
@@ -247,8 +275,9 @@ pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& 
     }
     path.first_knot_.push_back(knots.size() - 1);
   }
-  path.rotation_.build(std::move(knots), std::move(q), pieces, options.ends, options.max_iterations,
-                       W(512) * detail::eps<W>());
+  const std::size_t by_work = std::max<std::size_t>(8, options.max_work / knot_count);
+  const int iterations = int(std::min<std::size_t>(std::size_t(std::max(0, options.max_iterations)), by_work));
+  path.rotation_.build(std::move(knots), std::move(q), pieces, options.ends, iterations, W(512) * detail::eps<W>());
   path.iterations_ = path.rotation_.iterations;
   if (!path.rotation_.converged) return fail(path_status::not_converged);
   path.pivot_.build(path.times_, std::move(pivots), options.ends);

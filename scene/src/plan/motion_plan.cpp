@@ -236,6 +236,9 @@ void motion_plan::make_body(body& b, const plan_settings& settings) {
         : b.path.status() == posetween::path_status::not_converged
             ? "the smooth path's key rates did not converge (segments of very different durations next to fast "
               "turns); make --key-frames more even, or use --interp linear"
+        : b.path.status() == posetween::path_status::too_many_turns
+            ? "--turns asks a smooth path for more extra turns than it can take (about 2,000 in all); use "
+              "fewer turns, or --interp linear (which takes any number)"
             : std::string("cannot build the path: ") + posetween::to_string(b.path.status());
     throw run_error(keys_.front().path + " ... " + keys_.back().path + who + ": " + why);
   }
