@@ -18,6 +18,34 @@ for arg in "$@"; do
   esac
 done
 
+# The deb-src entries that match the deb entries configured under $1 (/etc/apt),
+# in deb822 form: each enabled "Types: deb" stanza of sources.list.d/*.sources
+# with its own URIs, suites, components and keys, and each "deb" line of
+# sources.list (options in brackets kept when they name a key).
+deb_src_of() {
+  local f
+  for f in "$1"/sources.list.d/*.sources; do
+    [ -f "$f" ] || continue
+    awk 'BEGIN { RS = ""; ORS = "\n\n" }
+      /(^|\n)Types:[^\n]*[ \t]deb([ \t]|\n|$)/ && !/(^|\n)Enabled:[ \t]*no/ {
+        n = split($0, lines, "\n"); out = ""
+        for (i = 1; i <= n; i++) {
+          if (lines[i] ~ /^#/) continue
+          if (lines[i] ~ /^Types:/) lines[i] = "Types: deb-src"
+          out = out lines[i] "\n"
+        }
+        printf "%s\n", out
+      }' "$f"
+  done
+  [ -f "$1/sources.list" ] && awk '$1 == "deb" {
+      keys = ""
+      if ($2 ~ /^\[/) { opts = $2; sub(/^\[/, "", opts); sub(/\]$/, "", opts); if (opts ~ /signed-by=/) { sub(/.*signed-by=/, "", opts); keys = "Signed-By: " opts "\n" }; $2 = ""; $0 = $0; }
+      comps = ""; for (i = 4; i <= NF; i++) comps = comps (i > 4 ? " " : "") $i
+      printf "Types: deb-src\nURIs: %s\nSuites: %s\nComponents: %s\n%s\n", $2, $3, comps, keys
+    }' "$1/sources.list"
+  return 0
+}
+
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then
   command -v sudo >/dev/null || { echo "install-deps.sh: run as root or install sudo" >&2; exit 1; }
@@ -43,11 +71,17 @@ if [ "$fuzz" -eq 1 ]; then
   # clang-14, hence named); dpkg-dev unpacks source packages.
   packages+=(clang-14 libclang-rt-14-dev dpkg-dev)
   # scripts/fuzz.sh compiles OpenMesh's Core from Debian's source package
-  # (apt-get source), which needs the deb-src entries of Debian's archive.
-  src=/etc/apt/sources.list.d/posetween-debian-src.sources
-  if ! grep -rqs "^Types:.*deb-src\|^deb-src" /etc/apt/sources.list /etc/apt/sources.list.d/; then
-    printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm bookworm-updates\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' |
-      "${sudo_cmd[@]}" tee "$src" >/dev/null
+  # (apt-get source), which needs deb-src entries. They are derived from the
+  # machine's own deb entries (its mirror or proxy, as configured), never a
+  # fixed host: every "Types: deb" stanza of /etc/apt/sources.list.d/*.sources
+  # and every "deb" line of /etc/apt/sources.list, as deb-src.
+  if ! grep -rqs "^Types:.*deb-src\|^deb-src" /etc/apt/sources.list /etc/apt/sources.list.d/ --include='*.sources' --include='*.list'; then
+    derived="$(deb_src_of /etc/apt)"
+    if [ -z "$derived" ]; then
+      echo "install-deps.sh: no deb entry in /etc/apt/sources.list or /etc/apt/sources.list.d/*.sources to derive deb-src from" >&2
+      exit 1
+    fi
+    printf '%s\n' "$derived" | "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/posetween-debian-src.sources >/dev/null
   fi
 fi
 

@@ -76,6 +76,10 @@ if(POSETWEEN_BUILD_TOOLS)
   add_subdirectory(render)
 endif()
 
+# install-deps.sh derives deb-src from the machine's deb entries.
+add_test(NAME scripts.deb_src COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_src_test.sh)
+set_tests_properties(scripts.deb_src PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "deb_src_test: ok")
+
 # The smooth path against scipy's RotationSpline (Debian's python3-scipy).
 add_executable(path_samples path_samples.cpp)
 target_link_libraries(path_samples PRIVATE posetween::posetween posetween_warnings)
