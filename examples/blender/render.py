@@ -19,6 +19,7 @@ import math
 import os
 import re
 import shutil
+import signal
 import struct
 import subprocess
 import sys
@@ -56,7 +57,9 @@ def log(msg):
 # --- input -------------------------------------------------------------------------
 
 def gltf_animation_fps(path):
-    """Frames per second of tween_cli's animation: keys at k / fps seconds."""
+    """Frames per second of tween_cli's animation: keys at k / fps seconds, from
+    the first key's time to the last (a tween_cli --frame-range slice starts
+    at A / fps, not at 0). Returns (fps or None, first time, last time)."""
     try:
         if path.lower().endswith(".glb"):
             with open(path, "rb") as f:
@@ -72,8 +75,8 @@ def gltf_animation_fps(path):
     if not anims:
         raise render_error("%s: has no animation (write it with tween_cli -o anim.glb)" % path)
     acc = doc["accessors"][anims[0]["samplers"][0]["input"]]
-    count, last = acc["count"], (acc.get("max") or [0])[0]
-    return (count - 1) / last if count > 1 and last > 0 else None
+    count, first, last = acc["count"], (acc.get("min") or [0])[0], (acc.get("max") or [0])[0]
+    return ((count - 1) / (last - first) if count > 1 and last > first else None), first, last
 
 
 def import_gltf(path):
@@ -383,9 +386,51 @@ def check_writable(path):
     return folder
 
 
-def render_frames(pattern):
-    bpy.context.scene.render.filepath = pattern
-    bpy.ops.render.render(animation=True)
+# --- signals ------------------------------------------------------------------------
+# SIGINT and SIGTERM (a farm's scheduler cancelling or pre-empting the task)
+# end the run with 130 or 143 and nothing half-written: every frame is
+# rendered into a private folder and renamed into place once whole, movies
+# move into place at the end, and the private folder goes with the run.
+# Blender renders in C, so Python's handler runs at the next frame; the
+# frame handlers below then clean up and end the process.
+
+stop = {"signal": 0, "work": None}
+
+
+def on_signal(signum, frame):
+    stop["signal"] = signum
+
+
+def stop_if_asked(*_):
+    if stop["signal"]:
+        if stop["work"]:
+            shutil.rmtree(stop["work"], ignore_errors=True)
+        name = {signal.SIGINT: "SIGINT", signal.SIGTERM: "SIGTERM"}.get(stop["signal"], str(stop["signal"]))
+        print("render.py: interrupted by %s; nothing half-written is left" % name, file=sys.stderr, flush=True)
+        os._exit(128 + stop["signal"])
+
+
+def render_frames(pattern, finals=None):
+    """Renders the scene's frame range to `pattern` (in the private folder);
+    with `finals` (frame -> final path), each frame is moved there as soon as
+    Blender has written it whole."""
+    scene = bpy.context.scene
+    scene.render.filepath = pattern
+
+    def written(scene_, *_):
+        if finals is not None:
+            f = scene_.frame_current
+            os.replace(scene_.render.frame_path(frame=f), finals(f))
+        stop_if_asked()
+    handlers = bpy.app.handlers
+    handlers.frame_change_pre.append(stop_if_asked)
+    handlers.render_write.append(written)
+    try:
+        bpy.ops.render.render(animation=True)
+    finally:
+        handlers.frame_change_pre.remove(stop_if_asked)
+        handlers.render_write.remove(written)
+    stop_if_asked()
 
 
 def main():
@@ -419,7 +464,9 @@ def main():
     if is_gltf:
         if not os.path.isfile(args.input):
             raise render_error("%s: no such file" % args.input)
-        anim_fps = gltf_animation_fps(args.input)
+        anim_fps, first_time, last_time = gltf_animation_fps(args.input)
+        if anim_fps:
+            log("%s: keys from %g s to %g s: %g fps" % (args.input, first_time, last_time, anim_fps))
         fps = args.fps or anim_fps or 24.0
         # Keys land on whole frames when the scene runs at the animation's rate.
         configure_render(args, width, height, anim_fps or fps)
@@ -447,10 +494,12 @@ def main():
         render_range[0], render_range[1], fps, width, height, args.engine))
 
     work = tempfile.mkdtemp(prefix=".render-", dir=out_folder)
+    stop["work"] = work
     try:
         if out_ext == ".png":
             scene.render.image_settings.file_format = "PNG"
-            render_frames(png_pattern(args.output))
+            final = png_pattern(args.output)
+            render_frames(os.path.join(work, "frame_####.png"), lambda f: final_frame(final, f))
         elif out_ext == ".mp4":
             s = scene.render
             s.image_settings.file_format = "FFMPEG"
@@ -480,7 +529,15 @@ def main():
     log("wrote " + args.output)
 
 
+def final_frame(pattern, frame):
+    """The path of `frame` in a '#' PNG pattern."""
+    m = re.search(r"#+", pattern)
+    return pattern[:m.start()] + "%0*d" % (len(m.group(0)), frame) + pattern[m.end():]
+
+
 if __name__ == "__main__":
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
     try:
         main()
     except render_error as e:

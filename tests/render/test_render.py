@@ -239,6 +239,40 @@ class render(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr[-2000:])
         self.assertEqual(sorted(os.listdir(self.path("png"))), ["f_0003.png", "f_0004.png", "f_0005.png"])
 
+    def test_a_tween_cli_frame_range_slice(self):
+        # tween_cli --frame-range 6:11 of 24 writes keys at 6/24 .. 11/24 s: render.py takes the
+        # rate from the first and the last key and renders those frames with their numbers.
+        subprocess.run([CLI, os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj"), "-n", "24",
+                        "--frame-range", "6:11", "-o", self.path("slice.glb"), "-q"], check=True)
+        p = blender(self.path("slice.glb"), self.path("slice", "f_####.png"), "--resolution", "32x32",
+                    "--engine", "WORKBENCH", "--frame-range", "6:11")
+        self.assertEqual(p.returncode, 0, p.stderr[-2000:])
+        self.assertIn("keys from 0.25 s to 0.458333 s: 24 fps", p.stdout)
+        self.assertEqual(sorted(os.listdir(self.path("slice"))), ["f_%04d.png" % k for k in range(6, 12)])
+
+    def test_sigterm_leaves_only_whole_frames(self):
+        import signal
+        import time
+        subprocess.run([CLI, os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj"), "-n", "400",
+                        "-o", self.path("long.glb"), "-q"], check=True)
+        out = self.path("term")
+        cmd = ["blender", "-b", "--factory-startup", "--python-exit-code", "1", "-P", SCRIPT, "--",
+               self.path("long.glb"), os.path.join(out, "f_####.png"), "--resolution", "32x32", "--engine", "WORKBENCH"]
+        p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 300
+        while time.time() < deadline and not (os.path.isdir(out) and any(f.endswith(".png") for f in os.listdir(out))):
+            time.sleep(0.1)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 143, err[-1000:])
+        self.assertIn("interrupted by SIGTERM", err)
+        names = sorted(os.listdir(out))
+        self.assertTrue(0 < len(names) < 400, names[:5])
+        self.assertEqual(names, ["f_%04d.png" % k for k in range(len(names))])  # no temporary file or folder
+        for n in names:  # every frame whole
+            with open(os.path.join(out, n), "rb") as f:
+                self.assertTrue(f.read().endswith(b"IEND\xaeB\x60\x82"), n)
+
     def test_errors_exit_non_zero_with_one_line(self):
         cases = [
             ((self.path("missing.glb"), self.path("x.mp4")), "no such file"),
