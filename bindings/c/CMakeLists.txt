@@ -39,6 +39,7 @@ if(POSETWEEN_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -DMCS=${POSETWEEN_MCS} -DMONO=${POSETWEEN_MONO}
                      -DSOURCES=${PROJECT_SOURCE_DIR}/bindings/csharp -DLIBRARY=$<TARGET_FILE:posetween_c>
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/csharp -P ${PROJECT_SOURCE_DIR}/bindings/csharp/run_tests.cmake)
-    set_tests_properties(c_abi.csharp PROPERTIES LABELS c_abi PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
+    # Not under ASan: Mono cannot load an instrumented library (the runtime must come first).
+    set_tests_properties(c_abi.csharp PROPERTIES LABELS "c_abi;dotnet" PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
   endif()
 endif()
