@@ -23,9 +23,16 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   configure_file("${POSETWEEN_FUZZED_DATA_PROVIDER}" "${_fdp_include}/fuzzer/FuzzedDataProvider.h" COPYONLY)
 endif()
 
-# Every committed input runs within this many seconds in the replay tests
-# (a tenth of the fuzz gate's 10 s per-input timeout).
-set(POSETWEEN_REPLAY_BUDGET 1 CACHE STRING "seconds each committed fuzz input may take in the replay tests")
+# Every committed input runs within this many seconds in the replay tests: a
+# tenth of the fuzz gate's 10 s per-input timeout in an optimised build (the
+# gate itself checks the fuzz build, scripts/fuzz.sh); an unoptimised build
+# (Debug, the ASan test build) runs the maths some 40 times slower.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_budget 5)
+else()
+  set(_budget 1)
+endif()
+set(POSETWEEN_REPLAY_BUDGET ${_budget} CACHE STRING "seconds each committed fuzz input may take in the replay tests")
 
 foreach(target IN LISTS POSETWEEN_FUZZ_TARGETS)
   if(POSETWEEN_BUILD_FUZZERS)

@@ -89,10 +89,10 @@ template <class T> struct path_options {
   /// (too_many_turns; the keys themselves are not counted). Each Newton iteration costs a few block operations
   /// per knot: iterations stop at max_work / knots (at least 8, at most
   /// max_iterations), so that no path costs more than about max_work knot
-  /// iterations (measured: 250,000 take 40 ms here, 0.3 s in the fuzz
-  /// build).
+  /// iterations (measured: 100,000 take 25 ms in a release build, 1 s in
+  /// an unoptimised ASan build).
   std::size_t max_turn_knots = 4096;
-  std::size_t max_work = 250000;
+  std::size_t max_work = 100000;
 };
 
 template <class T> class pose_path;
