@@ -2,7 +2,7 @@
 # Installs everything posetween needs from Debian 12 packages (and the npm
 # registry for the glTF validator used by the tests). Safe to run again.
 #   scripts/install-deps.sh            build, test and benchmark dependencies
-#   scripts/install-deps.sh --render   also Blender, ffmpeg and Xvfb for rendering and the add-on
+#   scripts/install-deps.sh --render   also Blender, ffmpeg, Xvfb and Slurm for rendering, the add-on and the farm
 #   scripts/install-deps.sh --fuzz     also clang-14 and Debian's OpenMesh source
 #                                      for scripts/fuzz.sh (enables deb-src)
 set -euo pipefail
@@ -65,6 +65,7 @@ command -v node >/dev/null || packages+=(nodejs)
 command -v npm >/dev/null || packages+=(npm)
 if [ "$render" -eq 1 ]; then
   packages+=(blender ffmpeg xvfb xauth)   # xvfb: the Blender add-on's UI test (undo, the panel's screenshot)
+  packages+=(slurm-wlm munge)             # the farm script's tests (a one-node cluster)
 fi
 if [ "$fuzz" -eq 1 ]; then
   # libFuzzer, ASan and UBSan come with clang's runtime (only Recommended by

@@ -49,3 +49,10 @@ if command -v blender >/dev/null; then
       -P tests/blender/test_ui.py -- dist/posetween_blender.zip build/test/blender-panel.png
   fi
 fi
+
+# The farm script on a one-node Slurm cluster (started and stopped by the
+# test, as root), when Slurm, munge and Blender are installed (CI installs them).
+if command -v blender >/dev/null && command -v slurmctld >/dev/null && command -v munged >/dev/null &&
+   [ "$(id -u)" -eq 0 ]; then
+  TWEEN_CLI="$PWD/build/test/tools/tween_cli" /usr/bin/python3 -m unittest -v tests/farm/test_farm.py
+fi

@@ -85,7 +85,7 @@ for ((k = 0; k <= frames; k++)); do
 done
 tasks="$(wc -l < "$farm/ranges.txt")"
 
-q() { printf '%q ' "$@"; }   # words for a command line
+q() { [ $# -eq 0 ] || printf '%q ' "$@"; }   # words for a command line (none: nothing)
 q1() { printf '%q' "$1"; }   # one word inside a longer one
 cat > "$farm/task.sh" <<EOF
 #!/usr/bin/env bash

@@ -97,7 +97,11 @@ class farm(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
         self.assertTrue(os.path.exists(marker))
         logs = os.path.join(self.dir, "retry", "retry.farm")
-        task1 = [open(os.path.join(logs, f)).read() for f in os.listdir(logs) if f.startswith("task_") and f.endswith("_1.log")]
+        task1 = []
+        for f in os.listdir(logs):
+            if f.startswith("task_") and f.endswith("_1.log"):
+                with open(os.path.join(logs, f)) as fh:
+                    task1.append(fh.read())
         self.assertTrue(any("attempt 1 of 3 failed" in t and "rendered (attempt 2)" in t for t in task1), task1)
         self.assertEqual(frame_count(out), 36)
 
@@ -124,12 +128,13 @@ class farm(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         array = p.stdout.split("job array ")[1].split(":")[0]
         farm_dir = out[:-4] + ".farm"
-        deadline = time.time() + 300
-        while time.time() < deadline:  # until Blender is writing frames in a task's work folder
+        deadline = time.time() + 120
+        rendering = False
+        while time.time() < deadline and not rendering:  # until Blender is writing frames in a task's work folder
             works = [os.path.join(farm_dir, w) for w in os.listdir(farm_dir) if w.startswith("work.")]
-            if any(f.endswith(".png") for w in works for _, _, fs in os.walk(w) for f in fs):
-                break
+            rendering = any(f.endswith(".png") for w in works for _, _, fs in os.walk(w) for f in fs)
             time.sleep(0.2)
+        self.assertTrue(rendering, "no task got to rendering")
         subprocess.run(["scancel", array], env=self.env, check=True)
         while subprocess.run(["squeue", "-h", "-j", array], env=self.env, capture_output=True, text=True).stdout.strip():
             time.sleep(0.5)
@@ -139,6 +144,8 @@ class farm(unittest.TestCase):
         self.assertEqual([f for f in os.listdir(folder) if not f.startswith("frame_")], [])
         self.assertTrue(all(whole_png(os.path.join(folder, f)) for f in os.listdir(folder)))
         self.assertFalse(os.path.exists(out))
+        logs = "".join(open(os.path.join(farm_dir, f)).read() for f in os.listdir(farm_dir) if f.startswith("task_"))
+        self.assertIn("interrupted", logs)
 
 
 if __name__ == "__main__":
