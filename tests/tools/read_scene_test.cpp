@@ -66,25 +66,30 @@ TEST_CASE("read_scene: refusals name the file and the reason", "[stages][read]")
   CHECK_THAT(error_of(d.file("nojson.gltf", "{{{")), Catch::Contains("not a valid glTF file"));
 }
 
+namespace {
+std::string base64(const std::string& bytes) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string b64;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    unsigned v = unsigned(static_cast<unsigned char>(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) v |= unsigned(static_cast<unsigned char>(bytes[i + 2]));
+    b64 += t[(v >> 18) & 63];
+    b64 += t[(v >> 12) & 63];
+    b64 += i + 1 < bytes.size() ? t[(v >> 6) & 63] : '=';
+    b64 += i + 2 < bytes.size() ? t[v & 63] : '=';
+  }
+  return b64;
+}
+}  // namespace
+
 TEST_CASE("read_scene: glTF mesh nodes are parts, world transforms applied", "[stages][read]") {
   temp_dir d;
   // One triangle (3 float positions = 36 bytes), used by two nodes: the
   // second translated by (10, 0, 0), as a child of a node named "arm".
   const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   std::string bytes(reinterpret_cast<const char*>(tri), sizeof tri);
-  std::string b64;
-  {
-    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-      unsigned v = unsigned(static_cast<unsigned char>(bytes[i])) << 16;
-      if (i + 1 < bytes.size()) v |= unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8;
-      if (i + 2 < bytes.size()) v |= unsigned(static_cast<unsigned char>(bytes[i + 2]));
-      b64 += t[(v >> 18) & 63];
-      b64 += t[(v >> 12) & 63];
-      b64 += i + 1 < bytes.size() ? t[(v >> 6) & 63] : '=';
-      b64 += i + 2 < bytes.size() ? t[v & 63] : '=';
-    }
-  }
+  const std::string b64 = base64(bytes);
   const std::string doc =
       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
       R"("nodes":[{"name":"base","mesh":0,"children":[1]},{"name":"arm","translation":[10,0,0],"mesh":0}],)"
@@ -215,4 +220,38 @@ TEST_CASE("read_scene: malformed PLY bodies are refused with the reason", "[stag
              Catch::Contains("a PLY property before any element"));
   CHECK_THAT(error_of(d.file("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float q\nend_header\n0\n")),
              Catch::Contains("no x, y and z"));
+}
+
+TEST_CASE("read_scene: glTF strips and fans become triangles, points and lines vertices", "[stages][read]") {
+  temp_dir d;
+  const float quad[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+  const std::string b64 = base64(std::string(reinterpret_cast<const char*>(quad), sizeof quad));
+  std::string prims;
+  for (const int mode : {5, 6, 0, 3}) prims += std::string(prims.empty() ? "" : ",") + R"({"attributes":{"POSITION":0},"mode":)" + std::to_string(mode) + "}";
+  const std::string doc =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"name":"q","mesh":0}],)"
+      R"("meshes":[{"primitives":[)" + prims + R"(]}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
+      R"("bufferViews":[{"buffer":0,"byteLength":48}],)"
+      R"("buffers":[{"byteLength":48,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}]})";
+  const scene_data s = read_scene(d.file("modes.gltf", doc));
+  CHECK(s.geometry.positions.size() == 16);  // four primitives of four vertices
+  // the strip: (0 1 2) and (2 1 3) (every other triangle turned); the fan: (4 5 6), (4 6 7)
+  CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3, 4, 5, 6, 4, 6, 7});
+  CHECK(s.warnings.empty());
+}
+
+TEST_CASE("read_scene: old exporters' PLY header lines and OBJ numbers with '+'", "[stages][read]") {
+  temp_dir d;
+  const scene_data ply = read_scene(d.file("old.ply", "ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org\n"
+                                                      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                                      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  REQUIRE(ply.warnings.size() == 1);
+  CHECK_THAT(ply.warnings[0], Catch::Contains("skipped a PLY header line of no known kind: 'Created by Blender3D 247"));
+  CHECK(ply.geometry.face_sizes.size() == 1);
+  const scene_data obj = read_scene(d.file("plus.obj", "v +1 +2. +3.0\nv .5 -2.e1 3.1e+2\nv 0 1 0\nf 1 2 3\n"));
+  CHECK(obj.geometry.positions[0] == vec3d(1, 2, 3));
+  CHECK(obj.geometry.positions[1] == vec3d(0.5, -20, 310));
+  CHECK_THAT(error_of(d.file("pm.obj", "v +-1 0 0\nv 1 0 0\nv 0 1 0\n")), Catch::Contains("vertex 0"));
 }

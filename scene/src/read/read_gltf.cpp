@@ -237,8 +237,8 @@ class scene_builder {
   scene_data finish() {
     if (!all_normals_) out_.geometry.normals.clear();
     if (!all_texcoords_) out_.geometry.texcoords.clear();
-    if (skipped_) out_.warnings.push_back(std::to_string(skipped_) + " primitives that are not triangles were skipped");
-    if (out_.geometry.positions.empty()) fail(path_, "no triangle primitive in its default scene");
+    if (skipped_) out_.warnings.push_back(std::to_string(skipped_) + " primitives without positions or of an unknown mode were skipped");
+    if (out_.geometry.positions.empty()) fail(path_, "no primitive with positions in its default scene");
     return std::move(out_);
   }
 
@@ -257,7 +257,10 @@ class scene_builder {
   }
 
   void add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& world) {
-    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) { ++skipped_; return; }
+    // Every primitive mode: triangles, strips and fans become triangles;
+    // points and lines (0 to 3: a scan, a wireframe) are vertices of the
+    // part without faces, which moves as rigidly as the rest.
+    if (prim.mode < -1 || prim.mode > TINYGLTF_MODE_TRIANGLE_FAN) { ++skipped_; return; }
     const auto pos_it = prim.attributes.find("POSITION");
     if (pos_it == prim.attributes.end()) { ++skipped_; return; }
     mesh& out = out_.geometry;
@@ -269,7 +272,9 @@ class scene_builder {
     }
     add_normals(prim, glm::inverseTranspose(glm::dmat3(world)), base, count);
     add_texcoords(prim, base, count);
-    add_triangles(prim, base, count, glm::determinant(glm::dmat3(world)) < 0);
+    const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode >= TINYGLTF_MODE_TRIANGLES) add_triangles(prim, mode, base, count, glm::determinant(glm::dmat3(world)) < 0);
+    else if (prim.indices >= 0) (void)indices_of(prim, count);  // checked all the same
   }
 
   void add_normals(const tinygltf::Primitive& prim, const glm::dmat3& nmat, std::size_t base, std::size_t count) {
@@ -298,7 +303,8 @@ class scene_builder {
     for (std::size_t i = 0; i < count; ++i) uv.emplace_back(t[2 * i], t[2 * i + 1]);
   }
 
-  void add_triangles(const tinygltf::Primitive& prim, std::size_t base, std::size_t count, bool flip) {
+  /// The primitive's vertex indices (its own, or 0, 1, ... without an accessor).
+  std::vector<std::uint32_t> indices_of(const tinygltf::Primitive& prim, std::size_t count) const {
     std::vector<std::uint32_t> idx;
     if (prim.indices >= 0) {
       const int type = std::size_t(prim.indices) < model_.accessors.size() ? model_.accessors[std::size_t(prim.indices)].componentType : -1;
@@ -312,13 +318,36 @@ class scene_builder {
     } else {
       for (std::size_t i = 0; i < count; ++i) idx.push_back(std::uint32_t(i));
     }
-    if (idx.size() % 3) fail(path_, "a triangle primitive's index count is not a multiple of 3");
+    return idx;
+  }
+
+  /// Triangles (mode 4), a strip (5: triangle i is i, i+1, i+2, every other
+  /// one turned to keep the winding) or a fan (6: 0, i+1, i+2); degenerate
+  /// triangles of strips (a repeated index, used to join strips) are dropped.
+  void add_triangles(const tinygltf::Primitive& prim, int mode, std::size_t base, std::size_t count, bool flip) {
+    const std::vector<std::uint32_t> idx = indices_of(prim, count);
+    if (mode == TINYGLTF_MODE_TRIANGLES && idx.size() % 3)
+      fail(path_, "a triangle primitive's index count is not a multiple of 3");
     mesh& out = out_.geometry;
-    for (std::size_t i = 0; i < idx.size(); i += 3) {
+    const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      if (a == b || b == c || a == c) return;
       out.face_sizes.push_back(3);
-      out.face_indices.push_back(std::uint32_t(base) + idx[i]);
-      out.face_indices.push_back(std::uint32_t(base) + idx[flip ? i + 2 : i + 1]);
-      out.face_indices.push_back(std::uint32_t(base) + idx[flip ? i + 1 : i + 2]);
+      out.face_indices.push_back(std::uint32_t(base) + a);
+      out.face_indices.push_back(std::uint32_t(base) + (flip ? c : b));
+      out.face_indices.push_back(std::uint32_t(base) + (flip ? b : c));
+    };
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+        out.face_sizes.push_back(3);
+        out.face_indices.push_back(std::uint32_t(base) + idx[i]);
+        out.face_indices.push_back(std::uint32_t(base) + idx[flip ? i + 2 : i + 1]);
+        out.face_indices.push_back(std::uint32_t(base) + idx[flip ? i + 1 : i + 2]);
+      }
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      for (std::size_t i = 0; i + 2 < idx.size(); ++i)
+        i % 2 ? add(idx[i + 1], idx[i], idx[i + 2]) : add(idx[i], idx[i + 1], idx[i + 2]);
+    } else {
+      for (std::size_t i = 1; i + 1 < idx.size(); ++i) add(idx[0], idx[i], idx[i + 1]);
     }
   }
 

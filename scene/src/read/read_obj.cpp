@@ -32,6 +32,9 @@ template <std::size_t N> std::size_t numbers(const char* p, const char* end, dou
     if (p == end) break;
     const char* start = p;
     while (p < end && !space(*p)) ++p;
+    // strtod-style numbers, as OBJ writers emit them: a leading '+' too
+    // (from_chars takes "2.", ".5" and exponents, not '+').
+    if (p - start > 1 && *start == '+' && start[1] != '-' && start[1] != '+') ++start;
     if (std::from_chars(start, p, out[n]).ptr != p) {
       out[n] = std::numeric_limits<double>::quiet_NaN();  // a word where a number should be
       return n + 1;

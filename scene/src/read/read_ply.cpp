@@ -65,6 +65,7 @@ struct header {
   enum { ascii, little, big } format = ascii;
   std::vector<element> elements;
   std::size_t body = 0;  // offset of the first byte after end_header's line
+  std::vector<std::string> skipped;  // header lines of no known kind (old exporters' notes)
 };
 
 /// The rest of a 'property' line: TYPE NAME or list COUNT_TYPE TYPE NAME.
@@ -119,7 +120,10 @@ header parse_header(const std::string& path, const std::string& bytes) {
       if (h.elements.empty()) fail(path, "a PLY property before any element");
       h.elements.back().properties.push_back(parse_property(path, w));
     } else {
-      fail(path, "unexpected PLY header line '" + line.substr(0, 60) + "'");
+      // Blender 2.47 wrote "Created by Blender3D 247 - www.blender.org, ..."
+      // without 'comment': a line of no known kind is a note, as assimp and
+      // trimesh read it; the body must still match the header.
+      h.skipped.push_back(line.substr(0, 60));
     }
   }
   if (!has_format) fail(path, "a PLY header without a 'format' line");
@@ -300,6 +304,8 @@ scene_data read_ply(const std::string& path, std::uint64_t size) {
   {  // the file's bytes go before the parts are made
   const std::string bytes = read_bytes(path, size);
   const header h = parse_header(path, bytes);
+  for (const std::string& line : h.skipped)
+    out.warnings.push_back("skipped a PLY header line of no known kind: '" + line + "'");
   body_reader in(bytes, h);
   bool vertices = false;
   try {
