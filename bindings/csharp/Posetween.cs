@@ -79,25 +79,27 @@ namespace Posetween
                 throw new ArgumentException("the two point arrays differ in length (" + a.Length + " and " + b.Length + ")");
         }
 
-        /// <summary>The rigid transform that best maps `from` onto `to` (xyz triples), least squares over all points.</summary>
-        public static Fit FitRigid(double[] from, double[] to)
+        delegate int FitCall(double[] matrix, out double rms, out double maxError);
+
+        static Fit FitWith(Array from, Array to, FitCall call)
         {
             SameLength(from, to);
+            Points(from, "from");
             var m = new double[16];
-            int s = Native.pt_fit_rigid_d(from, to, Points(from, "from"), m, out double rms, out double max);
+            int s = call(m, out double rms, out double max);
             Check(s, allowDegenerate: true);
             return new Fit { Matrix = m, Rms = rms, MaxError = max, Degenerate = s == (int)Status.Degenerate };
         }
 
+        /// <summary>The rigid transform that best maps `from` onto `to` (xyz triples), least squares over all points.</summary>
+        public static Fit FitRigid(double[] from, double[] to) =>
+            FitWith(from, to, (double[] m, out double rms, out double max) =>
+                Native.pt_fit_rigid_d(from, to, Points(from, "from"), m, out rms, out max));
+
         /// <summary>The same for float coordinates, as RhinoCommon's Mesh.Vertices.ToFloatArray() gives them.</summary>
-        public static Fit FitRigid(float[] from, float[] to)
-        {
-            SameLength(from, to);
-            var m = new double[16];
-            int s = Native.pt_fit_rigid_f(from, to, Points(from, "from"), m, out double rms, out double max);
-            Check(s, allowDegenerate: true);
-            return new Fit { Matrix = m, Rms = rms, MaxError = max, Degenerate = s == (int)Status.Degenerate };
-        }
+        public static Fit FitRigid(float[] from, float[] to) =>
+            FitWith(from, to, (double[] m, out double rms, out double max) =>
+                Native.pt_fit_rigid_f(from, to, Points(from, "from"), m, out rms, out max));
 
         /// <summary>The pose between a (t = 0) and b (t = 1), row-major 4x4 matrices.</summary>
         public static double[] Interpolate(double[] a, double[] b, double t, Motion motion = Motion.Decoupled, double[] pivot = null)

@@ -37,48 +37,43 @@ def motion_properties(cls):
     return cls
 
 
+class TweenOperator:
+    """What both operators share: Object mode, undoable, and a failure that is
+    reported (tween_cli's text) and CANCELLED with the scene untouched."""
+    bl_options = {"REGISTER", "UNDO"}
+    work = None  # core.tween_selected or core.tween_collections
+
+    @classmethod
+    def poll(cls, context):
+        return context.mode == "OBJECT"
+
+    def execute(self, context):
+        try:
+            self.report({"INFO"}, type(self).work(context, self))
+        except core.TweenError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
 @motion_properties
-class POSETWEEN_OT_tween(bpy.types.Operator):
+class POSETWEEN_OT_tween(TweenOperator, bpy.types.Operator):
     """Key the active object (START) through the other selected mesh objects (the poses, in name order)"""
     bl_idname = "posetween.tween"
     bl_label = "Tween selected"
-    bl_options = {"REGISTER", "UNDO"}
     __annotations__ = {}
-
-    @classmethod
-    def poll(cls, context):
-        return context.mode == "OBJECT"
-
-    def execute(self, context):
-        try:
-            self.report({"INFO"}, core.tween_selected(context, self))
-        except core.TweenError as e:
-            self.report({"ERROR"}, str(e))
-            return {"CANCELLED"}
-        return {"FINISHED"}
+    work = core.tween_selected
 
 
 @motion_properties
-class POSETWEEN_OT_tween_collections(bpy.types.Operator):
+class POSETWEEN_OT_tween_collections(TweenOperator, bpy.types.Operator):
     """Key every mesh object of the start collection through the key collections (an exploded view)"""
     bl_idname = "posetween.tween_collections"
     bl_label = "Tween collections"
-    bl_options = {"REGISTER", "UNDO"}
     __annotations__ = {"start": StringProperty(name="Start", description="the collection that moves"),
                        "keys": StringProperty(name="Keys", description="the key collections, comma-separated, in order"),
                        "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO")}
-
-    @classmethod
-    def poll(cls, context):
-        return context.mode == "OBJECT"
-
-    def execute(self, context):
-        try:
-            self.report({"INFO"}, core.tween_collections(context, self))
-        except core.TweenError as e:
-            self.report({"ERROR"}, str(e))
-            return {"CANCELLED"}
-        return {"FINISHED"}
+    work = core.tween_collections
 
 
 def slide(self, context):
