@@ -255,3 +255,16 @@ TEST_CASE("read_scene: old exporters' PLY header lines and OBJ numbers with '+'"
   CHECK(obj.geometry.positions[1] == vec3d(0.5, -20, 310));
   CHECK_THAT(error_of(d.file("pm.obj", "v +-1 0 0\nv 1 0 0\nv 0 1 0\n")), Catch::Contains("vertex 0"));
 }
+
+TEST_CASE("read_scene: OFF comments anywhere, the keyword's prefixes", "[stages][read]") {
+  temp_dir d;
+  const scene_data s = read_scene(d.file("cgal.off", "# Output of a CGAL tool\n#CBP\n\nOFF\n4 2 0\n\n# 4 vertices\n"
+                                                    "0 0 0\n1 0 0 # a comment after a vertex\n0 1 0\n0 0 1\n\n"
+                                                    "# 2 facets\n3 0 1 2\n3 0 1 3\n"));
+  CHECK(s.geometry.positions.size() == 4);
+  CHECK(s.geometry.positions[1] == vec3d(1, 0, 0));
+  CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3});
+  CHECK_THAT(error_of(d.file("four.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n")),
+             Catch::Contains("'4OFF': OFF with four- or n-dimensional vertices is not supported"));
+  CHECK_THAT(error_of(d.file("bin.off", "OFF BINARY\n")), Catch::Contains("binary OFF is not supported"));
+}

@@ -97,8 +97,12 @@ declared_counts check_off_header(const std::string& path, std::uint64_t size) {
   const std::string head = head_of(path, 1 << 12);
   std::istringstream in(head);
   std::string magic, token;
-  in >> magic;
+  // Comments may stand anywhere a line may, before the keyword too (CGAL
+  // writes "# Output of a CGAL tool" first).
+  while (in >> magic && magic[0] == '#') std::getline(in, token);
   if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) fail(path, "not an OFF file (no 'OFF' magic)");
+  if (magic.find('4') != std::string::npos || magic.find('n') != std::string::npos)
+    fail(path, "'" + magic + "': OFF with four- or n-dimensional vertices is not supported (3D vertices only)");
   std::vector<std::uint64_t> counts;
   while (counts.size() < 3 && in >> token) {
     if (token[0] == '#') {

@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <mutex>
 
@@ -49,8 +51,36 @@ void load(const std::string& path, mesh_format format, om_mesh& m, OpenMesh::IO:
   opt += OpenMesh::IO::Options::VertexNormal;
   opt += OpenMesh::IO::Options::VertexTexCoord;
   opt += OpenMesh::IO::Options::FaceTexCoord;
-  if (!OpenMesh::IO::read_mesh(m, path, opt))
-    fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
+  bool ok = false;
+  std::string text;
+  if (format == mesh_format::off) {
+    std::ifstream file(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  }
+  if (text.find('#') != std::string::npos) {
+    // Comments may stand anywhere a line may (CGAL writes them before the
+    // keyword and between the vertices and the faces); OpenMesh's reader
+    // takes none, so it reads the file without them.
+    std::string clean;
+    clean.reserve(text.size());
+    for (std::size_t i = 0; i < text.size();) {
+      const std::size_t eol = std::min(text.find('\n', i), text.size());
+      const std::size_t hash = std::min(text.find('#', i), eol);
+      const std::size_t first = text.find_first_not_of(" \t\r", i);
+      if (first < hash) {  // lines left blank go too: OpenMesh wants the keyword first
+        clean.append(text, i, hash - i);
+        clean += '\n';
+      }
+      i = eol + 1;
+    }
+    std::string().swap(text);
+    std::istringstream in(clean);
+    ok = OpenMesh::IO::read_mesh(m, in, ".off", opt);
+  } else {
+    std::string().swap(text);
+    ok = OpenMesh::IO::read_mesh(m, path, opt);
+  }
+  if (!ok) fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
 }
 
 /// The file's own vertices, in order, and where each OpenMesh vertex maps.
