@@ -268,3 +268,11 @@ TEST_CASE("read_scene: OFF comments anywhere, the keyword's prefixes", "[stages]
              Catch::Contains("'4OFF': OFF with four- or n-dimensional vertices is not supported"));
   CHECK_THAT(error_of(d.file("bin.off", "OFF BINARY\n")), Catch::Contains("binary OFF is not supported"));
 }
+
+TEST_CASE("read_scene: glTF 1.0 is refused by name", "[stages][read]") {
+  temp_dir d;
+  CHECK_THAT(error_of(d.file("v1.gltf", R"({"asset":{"version":"1.0"},"scene":"s","scenes":{"s":{"nodes":[]}}})")),
+             Catch::Contains("v1.gltf: a glTF 1.0 document: only glTF 2.0 is read"));
+  CHECK_THAT(error_of(d.file("v1b.gltf", R"({"meshes":{"m":{}},"nodes":{}})")),
+             Catch::Contains("a glTF 1.0 document"));
+}

@@ -13,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "read/readers.hpp"
@@ -143,6 +144,21 @@ int json_depth(const char* p, const char* end, int limit) {
 /// free-form), shallow enough for tinygltf's recursion on a small stack.
 constexpr int max_json_depth = 64;
 
+/// Refuses a glTF 1.0 document by name (tinygltf reads 2.0 only, and says
+/// "has no scene" or "asset object not found" of a 1.0 file).
+void refuse_gltf_1(const std::string& path, const char* begin, const char* end) {
+  const nlohmann::json doc = nlohmann::json::parse(begin, end, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) return;
+  // 1.0: asset.version "1.x", or its collections are objects keyed by id
+  // (2.0's are arrays)
+  const auto asset = doc.find("asset");
+  bool v1 = asset != doc.end() && asset->is_object() && asset->contains("version") && (*asset)["version"].is_string() &&
+            (*asset)["version"].get<std::string>().rfind("1", 0) == 0;
+  for (const char* key : {"scenes", "nodes", "meshes", "accessors"})
+    v1 = v1 || (doc.contains(key) && doc[key].is_object());
+  if (v1) fail(path, "a glTF 1.0 document: only glTF 2.0 is read (convert it, e.g. with Blender or gltf-pipeline)");
+}
+
 /// The JSON chunk of a GLB (the whole text of a .gltf), or a refusal.
 std::pair<const char*, const char*> json_text(const std::string& path, const std::string& bytes, bool binary) {
   const char* begin = bytes.data();
@@ -152,6 +168,7 @@ std::pair<const char*, const char*> json_text(const std::string& path, const std
   if (bytes.size() < sizeof header) fail(path, "not a valid GLB file: shorter than its header");
   std::memcpy(header, begin, sizeof header);
   if (header[0] != 0x46546C67u) fail(path, "not a valid GLB file: no 'glTF' magic");
+  if (header[1] == 1) fail(path, "a glTF 1.0 GLB: only glTF 2.0 is read (convert it, e.g. with Blender or gltf-pipeline)");
   if (header[4] != 0x4E4F534Au) fail(path, "not a valid GLB file: its first chunk is not JSON");
   if (header[3] > bytes.size() - sizeof header) fail(path, "not a valid GLB file: its JSON chunk reaches past the end");
   return {begin + sizeof header, begin + sizeof header + header[3]};
@@ -165,6 +182,7 @@ tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
   const auto [json_begin, json_end] = json_text(path, bytes, binary);
   if (json_depth(json_begin, json_end, max_json_depth) > max_json_depth)
     fail(path, "its JSON nests deeper than " + std::to_string(max_json_depth) + " levels");
+  refuse_gltf_1(path, json_begin, json_end);
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(load_image_nothing, nullptr);
