@@ -153,6 +153,8 @@ struct path {
   }
 };
 
+void bind_path(py::module_& m);
+
 }  // namespace
 
 void bind_maths(py::module_& m) {
@@ -225,6 +227,12 @@ t: a number -> (4, 4), or an array of n numbers -> (n, 4, 4); 0 gives a, 1 gives
 motion: 'decoupled' (the rotation slerped about `pivot`, which moves on a straight line:
     p -> R(t)(p - c) + c + t (X(c) - c)) or 'screw' (the SE(3) geodesic, exp(t log X)).
 pivot: (3,) the point, in a's input coordinates, that moves straight (decoupled).)");
+  bind_path(m);
+}
+
+namespace {
+
+void bind_path(py::module_& m) {
   py::class_<path>(m, "Path", "A path of poses through key poses at increasing times: linear segments or a C2 spline.")
       .def(py::init<py::handle, py::handle, const std::string&, const std::string&, py::handle, py::handle,
                     const std::string&, const std::string&>(),
@@ -252,5 +260,7 @@ Raises ValueError (or UsageError) for keys, times or options that cannot make a 
       .def_property_readonly("times", [](const path& p) { return py::array_t<double>(py::ssize_t(p.knots.size()), p.knots.data()); },
                              "(K,) the key times");
 }
+
+}  // namespace
 
 }  // namespace ptpy

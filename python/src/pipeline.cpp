@@ -337,7 +337,11 @@ py::object tween(const std::vector<std::string>& inputs, const std::string& outp
   return py::module_::import("json").attr("loads")(report.to_json(-1));
 }
 
+void bind_plan(py::module_& m);
+
 }  // namespace
+
+void bind_tween(py::module_& m);
 
 void bind_pipeline(py::module_& m) {
   m.def("read", &read, py::arg("path"),
@@ -378,6 +382,13 @@ parts: optional (V,) integer labels; each label is a rigid part with its own mot
 Returns (N, V, 3) float64; the frame at each key is that key's vertices exactly.
 Raises UsageError for options that cannot work, InputError for poses that are not one
 rigid motion (naming the pose and the rms); Ctrl-C raises KeyboardInterrupt.)");
+  bind_plan(m);
+  bind_tween(m);
+}
+
+namespace {
+
+void bind_plan(py::module_& m) {
   py::class_<plan_object>(m, "Plan", R"(The motion through K poses of one mesh, planned once and asked at any time.
 
 The same plan as animate's and tween_cli's: every part fitted at every key (Horn), parts
@@ -429,6 +440,11 @@ The other keywords as Plan's. Vertices are START's (scenes[0]) order.)")
         for (const auto& r : o.p->parts()) n.push_back(r.name);
         return n;
       }, "START's parts, in order");
+}
+
+}  // namespace
+
+void bind_tween(py::module_& m) {
   m.def("_tween", &tween, py::arg("inputs"), py::arg("output"), py::arg("frames"), py::arg("options"),
         py::arg("verbose"), py::arg("progress"));
 }
