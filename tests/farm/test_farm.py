@@ -144,7 +144,11 @@ class farm(unittest.TestCase):
         self.assertEqual([f for f in os.listdir(folder) if not f.startswith("frame_")], [])
         self.assertTrue(all(whole_png(os.path.join(folder, f)) for f in os.listdir(folder)))
         self.assertFalse(os.path.exists(out))
-        logs = "".join(open(os.path.join(farm_dir, f)).read() for f in os.listdir(farm_dir) if f.startswith("task_"))
+        logs = ""
+        for f in os.listdir(farm_dir):
+            if f.startswith("task_"):
+                with open(os.path.join(farm_dir, f)) as fh:
+                    logs += fh.read()
         self.assertIn("interrupted", logs)
 
 
