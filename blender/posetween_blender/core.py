@@ -44,7 +44,10 @@ def mesh_arrays(obj, depsgraph, world=None):
         me.loops.foreach_get("vertex_index", loops)
     finally:
         ev.to_mesh_clear()
-    corners = np.concatenate([loops[s:s + k] for s, k in zip(starts, sizes)]) if len(sizes) else loops[:0]
+    if np.array_equal(starts, np.cumsum(sizes) - sizes):  # the usual layout: polygons' loops in order
+        corners = loops[:int(sizes.sum())]
+    else:
+        corners = np.concatenate([loops[s:s + k] for s, k in zip(starts, sizes)]) if len(sizes) else loops[:0]
     m = as_array(world if world is not None else obj.matrix_world)
     return co.reshape(-1, 3).astype(np.float64) @ m[:3, :3].T + m[:3, 3], sizes, corners
 
