@@ -45,8 +45,9 @@ struct events {
   std::function<void(const std::string&)> info;
   /// Something the user should know (also kept in report::warnings).
   std::function<void(const std::string&)> warning;
-  /// Frames written so far, from the thread that called run(), at most
-  /// every 20 ms while frames are written.
+  /// Frames written so far, from the thread that called run(), about every
+  /// 20 ms while a frame sequence is written (an animated glTF is one file:
+  /// no progress).
   std::function<void(long done, long total)> progress;
   /// Polled between stages and between frames, possibly from the writer
   /// threads; true stops the run with interrupted_error and no output.
