@@ -48,6 +48,13 @@ points points_arg(py::handle obj, const char* name) {
   return out;
 }
 
+points finite_points_arg(py::handle obj, const std::string& name) {
+  points p = points_arg(obj, name.c_str());
+  const long bad_point = p.first_non_finite();
+  if (bad_point >= 0) bad(name, "point " + std::to_string(bad_point) + " holds a NaN or an infinity");
+  return p;
+}
+
 py::array_t<double> doubles_arg(py::handle obj, const char* name, std::vector<py::ssize_t> shape) {
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
   if (!a) bad(name, "expected an array of numbers");

@@ -45,6 +45,8 @@ struct points {
   long first_non_finite() const;
 };
 points points_arg(py::handle obj, const char* name);
+/// The same, refusing a NaN or an infinity ("NAME: point I holds a NaN or an infinity").
+points finite_points_arg(py::handle obj, const std::string& name);
 
 /// A float64 array of the given shape (a copy if it must be one);
 /// ValueError naming `name` when the shape differs (-1: any size).

@@ -87,9 +87,7 @@ struct mailbox {
 };
 
 py::object match(py::handle source, py::handle target, py::handle tolerance, const std::string& symmetry) {
-  const points a = points_arg(source, "source"), b = points_arg(target, "target");
-  if (a.first_non_finite() >= 0) bad("source", "point " + std::to_string(a.first_non_finite()) + " holds a NaN or an infinity");
-  if (b.first_non_finite() >= 0) bad("target", "point " + std::to_string(b.first_non_finite()) + " holds a NaN or an infinity");
+  const points a = finite_points_arg(source, "source"), b = finite_points_arg(target, "target");
   const double tol = tolerance.is_none() ? 1e-4 : tolerance.cast<double>();
   const ps::symmetry_rule rule = ps::parse_symmetry(symmetry);
   ps::mesh ma, mb;
@@ -144,10 +142,7 @@ std::vector<std::vector<vec3d>> poses_of(py::handle poses, std::vector<std::stri
   std::vector<std::vector<vec3d>> keys;
   for (const auto& p : poses) {
     const std::string name = "poses[" + std::to_string(keys.size()) + "]";
-    const points pts = points_arg(p, name.c_str());
-    if (pts.first_non_finite() >= 0)
-      bad(name, "point " + std::to_string(pts.first_non_finite()) + " holds a NaN or an infinity");
-    keys.push_back(pts.to_vector());
+    keys.push_back(finite_points_arg(p, name).to_vector());
     names.push_back(name);
   }
   if (keys.size() < 2) throw ps::usage_error("poses: need at least 2 poses, got " + std::to_string(keys.size()));
@@ -180,9 +175,7 @@ std::vector<std::uint32_t> index_list(py::handle obj, const std::string& name, s
 /// and parts [(name, vertex indices, face indices)].
 ps::scene_data scene_of(py::handle scene, const std::string& name) {
   ps::scene_data s;
-  const points v = points_arg(field(scene, "vertices"), (name + ".vertices").c_str());
-  if (v.first_non_finite() >= 0) bad(name + ".vertices", "point " + std::to_string(v.first_non_finite()) + " holds a NaN or an infinity");
-  s.geometry.positions = v.to_vector();
+  s.geometry.positions = finite_points_arg(field(scene, "vertices"), name + ".vertices").to_vector();
   const std::size_t nv = s.geometry.positions.size();
   s.geometry.face_sizes = index_list(field(scene, "face_sizes"), name + ".face_sizes", std::numeric_limits<std::uint32_t>::max());
   s.geometry.face_indices = index_list(field(scene, "face_indices"), name + ".face_indices", nv);
