@@ -96,3 +96,13 @@ if(POSETWEEN_BUILD_TOOLS)
     catch_discover_tests(${stage}_test TEST_PREFIX "${stage}: " PROPERTIES LABELS stages)
   endforeach()
 endif()
+
+# The assignment solver and --match-parts nearest against scipy's
+# linear_sum_assignment (Debian's python3-scipy).
+if(POSETWEEN_BUILD_TOOLS)
+  add_executable(assignment_samples tools/assignment_samples.cpp)
+  target_link_libraries(assignment_samples PRIVATE posetween_scene_internals posetween_warnings)
+  add_test(NAME assignment.scipy COMMAND ${POSETWEEN_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/assignment_scipy.py
+           $<TARGET_FILE:assignment_samples>)
+  set_tests_properties(assignment.scipy PROPERTIES LABELS unit)
+endif()

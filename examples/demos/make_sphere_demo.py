@@ -10,9 +10,15 @@
     by the names (tween_cli --match-parts name).
 
     make_sphere_demo.py OUT_DIR   -> OUT_DIR/grid.glb sphere.glb formation.glb camera.json
+    make_sphere_demo.py OUT_DIR --count 4096   the same scene with 4,096 boxes
+                                   (bench/parts_bench.py; the grid and the
+                                   formation ceil(sqrt(count)) wide, the
+                                   sphere's radius grown with sqrt(count))
 
 Deterministic (a fixed seed): the same bytes on every run."""
+import argparse
 import json
+import math
 import os
 import sys
 
@@ -34,16 +40,19 @@ def fibonacci_sphere(n):
     return np.stack([np.cos(theta) * np.sin(phi), np.cos(phi), np.sin(theta) * np.sin(phi)], axis=1)
 
 
-def poses():
+def poses(count=COUNT):
     rng = np.random.default_rng(20261214)
-    grid = np.array([[(i % 8 - 3.5) * SIZE * 2.2, 0.0, (i // 8 - 3.5) * SIZE * 2.2] for i in range(COUNT)])
-    start = Rotation.from_rotvec(rng.normal(scale=0.15, size=(COUNT, 3)))
-    axes = rng.normal(size=(COUNT, 3))
+    w = math.ceil(math.sqrt(count))  # 8 for the demo's 64
+    c = (w - 1) / 2
+    radius = RADIUS * math.sqrt(count / COUNT)
+    grid = np.array([[(i % w - c) * SIZE * 2.2, 0.0, (i // w - c) * SIZE * 2.2] for i in range(count)])
+    start = Rotation.from_rotvec(rng.normal(scale=0.15, size=(count, 3)))
+    axes = rng.normal(size=(count, 3))
     axes /= np.linalg.norm(axes, axis=1)[:, None]
-    sphere_at = fibonacci_sphere(COUNT) * RADIUS + [0, RADIUS + SIZE, 0]
+    sphere_at = fibonacci_sphere(count) * radius + [0, radius + SIZE, 0]
     on_sphere = Rotation.from_rotvec(axes * np.pi) * start  # 180 degrees about each box's own axis
-    perm = rng.permutation(COUNT)
-    slots = np.array([[SHIFT + (j % 8 - 3.5) * SIZE * 1.6, SIZE + (j // 8) * SIZE * 1.6, 0.0] for j in range(COUNT)])
+    perm = rng.permutation(count)
+    slots = np.array([[SHIFT + (j % w - c) * SIZE * 1.6, SIZE + (j // w) * SIZE * 1.6, 0.0] for j in range(count)])
     formation_at = slots[perm]
     formation = Rotation.from_rotvec(axes * np.pi / 2) * on_sphere  # a further 90 degrees
     return [(grid, start), (sphere_at, on_sphere), (formation_at, formation)], perm
@@ -56,8 +65,8 @@ def write_pose(path, at, rot):
                  for name, rgb in COLOURS]
     quats = rot.as_quat()
     nodes = [{"name": "box%02d" % i, "mesh": i % len(COLOURS), "translation": [round(float(x), 9) for x in at[i]],
-              "rotation": [round(float(x), 12) for x in quats[i]]} for i in range(COUNT)]
-    mf.write_gltf_scene(path, nodes, list(range(COUNT)), meshes, materials=materials, binary=True)
+              "rotation": [round(float(x), 12) for x in quats[i]]} for i in range(len(at))]
+    mf.write_gltf_scene(path, nodes, list(range(len(at))), meshes, materials=materials, binary=True)
 
 
 def camera_path():
@@ -75,9 +84,15 @@ def camera_path():
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "."
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("out", nargs="?", default=".")
+    ap.add_argument("--count", type=int, default=COUNT, help="the number of boxes (default %(default)s)")
+    a = ap.parse_args()
+    if a.count < 1:
+        ap.error("--count must be at least 1")
+    out = a.out
     os.makedirs(out, exist_ok=True)
-    (grid, sphere, formation), _ = poses()
+    (grid, sphere, formation), _ = poses(a.count)
     for name, (at, rot) in zip(FRAMES, (grid, sphere, formation)):
         write_pose(os.path.join(out, name + ".glb"), at, rot)
     with open(os.path.join(out, "camera.json"), "w") as f:

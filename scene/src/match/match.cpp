@@ -7,7 +7,7 @@
 
 #include <posetween/fit.hpp>
 
-#include "match/assignment.hpp"
+#include "match/nearest.hpp"
 
 namespace posetween::scene {
 namespace {
@@ -23,35 +23,6 @@ std::size_t first_different_face(const mesh& a, const mesh& b) {
     k += a.face_sizes[f];
   }
   return f;
-}
-
-/// A part's faces over its own vertices (0 = its first vertex): sizes, then
-/// corners, so that two parts of the same mesh compare equal.
-std::vector<std::uint32_t> local_faces(const mesh& m, const std::vector<std::size_t>& offsets, const part& p) {
-  std::map<std::uint32_t, std::uint32_t> local;
-  for (std::size_t i = 0; i < p.vertices.size(); ++i) local[p.vertices[i]] = std::uint32_t(i);
-  std::vector<std::uint32_t> out;
-  for (const std::uint32_t f : p.faces) {
-    out.push_back(m.face_sizes[f]);
-    for (std::size_t k = offsets[f]; k < offsets[f + 1]; ++k) {
-      const auto it = local.find(m.face_indices[k]);
-      out.push_back(it == local.end() ? std::numeric_limits<std::uint32_t>::max() : it->second);
-    }
-  }
-  return out;
-}
-
-std::vector<vec3d> positions_of(const mesh& m, const part& p) {
-  std::vector<vec3d> out;
-  out.reserve(p.vertices.size());
-  for (const std::uint32_t v : p.vertices) out.push_back(m.positions[v]);
-  return out;
-}
-
-vec3d centroid(const std::vector<vec3d>& v) {
-  vec3d s(0);
-  for (const auto& p : v) s += p;
-  return v.empty() ? s : s / double(v.size());
 }
 
 bool unique_names(const std::vector<part>& parts) {
@@ -101,38 +72,21 @@ std::vector<std::size_t> by_order(const scene_parts& a, const scene_parts& b) {
   return pairs;
 }
 
-/// Among parts of the same shape (the same faces, and a rigid fit within
-/// the tolerance), the pairing of least total centroid travel.
-std::vector<std::size_t> by_travel(const scene_parts& a, const scene_parts& b, double tolerance) {
-  if (a.parts.size() != b.parts.size())
-    throw io_error(b.path + ": has " + std::to_string(b.parts.size()) + " parts, " + a.path + " has " +
-                   std::to_string(a.parts.size()));
-  const auto oa = face_offsets(a.geometry.geometry), ob = face_offsets(b.geometry.geometry);
-  const std::size_t n = a.parts.size();
-  std::vector<std::vector<std::uint32_t>> fa(n), fb(n);
-  std::vector<std::vector<vec3d>> pa(n), pb(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    fa[i] = local_faces(a.geometry.geometry, oa, a.parts[i]);
-    fb[i] = local_faces(b.geometry.geometry, ob, b.parts[i]);
-    pa[i] = positions_of(a.geometry.geometry, a.parts[i]);
-    pb[i] = positions_of(b.geometry.geometry, b.parts[i]);
-  }
-  std::vector<double> cost(n * n, assignment_forbidden);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) {
-      if (pa[i].size() != pb[j].size() || fa[i] != fb[j]) continue;
-      const auto fit = posetween::fit_rigid(pa[i], pb[j]);
-      if (!(fit.rms <= tolerance)) continue;
-      cost[i * n + j] = posetween::detail::norm(centroid(pb[j]) - centroid(pa[i]));
-    }
-  const auto pairs = solve_assignment(cost, n);
-  if (pairs.empty())
-    throw io_error(b.path + ": its parts cannot all be paired with " + a.path +
-                   "'s parts of the same shape (same faces, rigid within the tolerance)");
-  return pairs;
-}
-
 }  // namespace
+
+std::vector<std::uint32_t> local_faces(const mesh& m, const std::vector<std::size_t>& offsets, const part& p) {
+  std::map<std::uint32_t, std::uint32_t> local;
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) local[p.vertices[i]] = std::uint32_t(i);
+  std::vector<std::uint32_t> out;
+  for (const std::uint32_t f : p.faces) {
+    out.push_back(m.face_sizes[f]);
+    for (std::size_t k = offsets[f]; k < offsets[f + 1]; ++k) {
+      const auto it = local.find(m.face_indices[k]);
+      out.push_back(it == local.end() ? std::numeric_limits<std::uint32_t>::max() : it->second);
+    }
+  }
+  return out;
+}
 
 matched_pose match_start(const scene_data& /*start*/, const std::string& start_path) {
   return {start_path, {}, {}};  // the plan uses START's own vertices (no copy of a large mesh)
@@ -168,7 +122,7 @@ std::vector<std::size_t> pair_parts(const scene_parts& start, const scene_parts&
   }
   if (how == part_matching::name) return by_name(start, pose);
   if (how == part_matching::order) return by_order(start, pose);
-  return by_travel(start, pose, tolerance);
+  return pair_nearest(start, pose, tolerance);
 }
 
 matched_pose match_parts(const scene_parts& start, const scene_parts& pose, const std::vector<std::size_t>& pairs) {

@@ -48,6 +48,10 @@ struct scene_parts {
 std::vector<std::size_t> pair_parts(const scene_parts& start, const scene_parts& pose, part_matching how,
                                     double tolerance, std::string& used);
 
+/// A part's faces over its own vertices (0 = its first vertex): sizes, then
+/// corners, so that two parts of the same mesh compare equal.
+std::vector<std::uint32_t> local_faces(const mesh& m, const std::vector<std::size_t>& offsets, const part& p);
+
 /// The pose's geometry in START's vertex order, through the pairs.
 matched_pose match_parts(const scene_parts& start, const scene_parts& pose, const std::vector<std::size_t>& pairs);
 

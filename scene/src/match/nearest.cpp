@@ -1,0 +1,359 @@
+#include "match/nearest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <posetween/fit.hpp>
+
+#include "match/assignment.hpp"
+
+namespace posetween::scene {
+namespace {
+
+/// One part as the pairing sees it.
+struct body {
+  std::vector<vec3d> points;  // its vertices, in its own order
+  vec3d centre{0};            // their centroid (the travel is between centroids)
+  double radius = 0;          // rms distance from the centroid: a lower bound of any fit's rms is |r1 - r2|
+  std::size_t cluster = 0;
+  double to_leader = 0;       // rms of the fit to its cluster's first part
+};
+
+struct cluster {
+  std::size_t leader;  // the body every member was fitted to
+  double radius;       // the leader's
+  double reach = 0;    // the largest to_leader of a member
+  bool rows = false;   // whether it has START members
+  std::vector<std::uint32_t> columns;  // members from the pose (their index among the pose's parts)
+  /// Clusters whose pose members may pair with this cluster's START
+  /// members: (cluster, every pair allowed) or (cluster, decide each pair).
+  std::vector<std::pair<std::size_t, bool>> partners;
+};
+
+body make_body(const mesh& m, const part& p) {
+  body b;
+  b.points.reserve(p.vertices.size());
+  for (const std::uint32_t v : p.vertices) b.points.push_back(m.positions[v]);
+  for (const auto& x : b.points) b.centre += x;
+  if (!b.points.empty()) b.centre /= double(b.points.size());
+  double s = 0;
+  for (const auto& x : b.points) s += posetween::detail::dot(x - b.centre, x - b.centre);
+  b.radius = b.points.empty() ? 0 : std::sqrt(s / double(b.points.size()));
+  return b;
+}
+
+/// Columns (the pose's centroids) in a k-d tree whose nodes know the
+/// largest v of their columns, so that the columns of least
+/// distance - v[j] are found by branch and bound: a node's bound is the
+/// distance to its box minus that largest v. v only decreases, so a stale
+/// largest v is still a bound; lowered() keeps it tight.
+class column_tree {
+ public:
+  struct found {
+    double key;  // distance - v
+    assignment_edge edge;
+    bool operator<(const found& o) const { return key < o.key; }
+  };
+
+  /// The tree over `columns`, whose centroids are points[j].
+  void build(std::vector<std::uint32_t> columns, const std::vector<vec3d>& points, std::vector<std::uint32_t>& leaf_of,
+             std::uint32_t tree, std::vector<std::uint32_t>& tree_of) {
+    items_ = std::move(columns);
+    nodes_.clear();
+    if (items_.empty()) return;
+    nodes_.reserve(4 * items_.size() / leaf_size + 2);
+    nodes_.emplace_back();
+    make(0, 0, items_.size(), none, points, leaf_of);
+    for (const std::uint32_t j : items_) tree_of[j] = tree;
+  }
+
+  /// Adds this tree's columns of least key to `best` (a max-heap holding
+  /// at most `limit`).
+  void search(const vec3d& a, const std::vector<vec3d>& points, const std::vector<double>& v, std::size_t limit,
+              std::vector<found>& best) const {
+    if (!nodes_.empty()) visit(0, a, points, v, limit, best);
+  }
+
+  /// v[j] decreased: the largest v on the path from its leaf up.
+  void lowered(std::uint32_t leaf, const std::vector<double>& v) {
+    for (std::uint32_t k = leaf; k != none; k = nodes_[k].parent) {
+      node& x = nodes_[k];
+      double m = -std::numeric_limits<double>::infinity();
+      if (x.left == none)
+        for (std::size_t e = x.begin; e < x.end; ++e) m = std::max(m, v[items_[e]]);
+      else
+        m = std::max(nodes_[x.left].vmax, nodes_[x.left + 1].vmax);
+      if (m == x.vmax) break;
+      x.vmax = m;
+    }
+  }
+
+ private:
+  static constexpr std::size_t leaf_size = 8;
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  struct node {
+    vec3d lo, hi;
+    std::size_t begin, end;
+    std::uint32_t left, parent;  // children at left and left + 1
+    double vmax;
+  };
+
+  /// Fills node k (already allocated) over items_[b, e).
+  void make(std::uint32_t k, std::size_t b, std::size_t e, std::uint32_t parent, const std::vector<vec3d>& points,
+            std::vector<std::uint32_t>& leaf_of) {
+    node x{points[items_[b]], points[items_[b]], b, e, none, parent, 0};  // v starts at 0
+    for (std::size_t i = b; i < e; ++i)
+      for (int c = 0; c < 3; ++c)
+        x.lo[c] = std::min(x.lo[c], points[items_[i]][c]), x.hi[c] = std::max(x.hi[c], points[items_[i]][c]);
+    if (e - b <= leaf_size) {
+      nodes_[k] = x;
+      for (std::size_t i = b; i < e; ++i) leaf_of[items_[i]] = k;
+      return;
+    }
+    int axis = 0;
+    for (int c = 1; c < 3; ++c)
+      if (x.hi[c] - x.lo[c] > x.hi[axis] - x.lo[axis]) axis = c;
+    const std::size_t m = b + (e - b) / 2;
+    std::nth_element(items_.begin() + long(b), items_.begin() + long(m), items_.begin() + long(e),
+                     [&](std::uint32_t p, std::uint32_t q) { return points[p][axis] < points[q][axis]; });
+    x.left = std::uint32_t(nodes_.size());
+    nodes_[k] = x;
+    nodes_.emplace_back();
+    nodes_.emplace_back();
+    make(x.left, b, m, k, points, leaf_of);
+    make(x.left + 1, m, e, k, points, leaf_of);
+  }
+
+  double box_distance(const node& x, const vec3d& a) const {
+    double s = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::max({x.lo[c] - a[c], 0.0, a[c] - x.hi[c]});
+      s += d * d;
+    }
+    return std::sqrt(s);
+  }
+
+  void visit(std::uint32_t k, const vec3d& a, const std::vector<vec3d>& points, const std::vector<double>& v,
+             std::size_t limit, std::vector<found>& best) const {
+    const node& x = nodes_[k];
+    if (x.left == none) {
+      for (std::size_t e = x.begin; e < x.end; ++e) {
+        const std::uint32_t j = items_[e];
+        const double cost = posetween::detail::norm(points[j] - a);
+        const double key = cost - v[j];
+        if (best.size() < limit) {
+          best.push_back({key, {j, cost}});
+          std::push_heap(best.begin(), best.end());
+        } else if (key < best.front().key) {
+          std::pop_heap(best.begin(), best.end());
+          best.back() = {key, {j, cost}};
+          std::push_heap(best.begin(), best.end());
+        }
+      }
+      return;
+    }
+    const node &l = nodes_[x.left], &r = nodes_[x.left + 1];
+    const double bl = box_distance(l, a) - l.vmax, br = box_distance(r, a) - r.vmax;
+    const std::uint32_t first = bl <= br ? x.left : x.left + 1;
+    const double b1 = std::min(bl, br), b2 = std::max(bl, br);
+    auto open = [&](double bound) { return best.size() < limit || bound < best.front().key; };
+    if (open(b1)) visit(first, a, points, v, limit, best);
+    if (open(b2)) visit(first == x.left ? x.left + 1 : x.left, a, points, v, limit, best);
+  }
+
+  std::vector<std::uint32_t> items_;
+  std::vector<node> nodes_;
+};
+
+/// The pairing's inputs: both sides' bodies (START's first), their clusters.
+class shapes final : public assignment_costs {
+ public:
+  shapes(const scene_parts& a, const scene_parts& b, double tolerance, nearest_stats& stats)
+      : n_(a.parts.size()), tolerance_(tolerance), stats_(stats) {
+    // Classes of the same faces (the vertex count first).
+    const auto oa = face_offsets(a.geometry.geometry), ob = face_offsets(b.geometry.geometry);
+    std::map<std::vector<std::uint32_t>, std::size_t> classes;
+    std::vector<std::size_t> class_of(2 * n_);
+    for (std::size_t k = 0; k < 2 * n_; ++k) {
+      const scene_parts& side = k < n_ ? a : b;
+      const part& p = side.parts[k % n_];
+      std::vector<std::uint32_t> key = local_faces(side.geometry.geometry, k < n_ ? oa : ob, p);
+      key.insert(key.begin(), std::uint32_t(p.vertices.size()));
+      class_of[k] = classes.emplace(std::move(key), classes.size()).first->second;
+      bodies_.push_back(make_body(side.geometry.geometry, p));
+    }
+    stats_.classes = classes.size();
+    check_counts(a, b, class_of, classes.size());
+    // Clusters, class by class, in order of radius.
+    std::vector<std::size_t> order(2 * n_);
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return class_of[x] != class_of[y] ? class_of[x] < class_of[y] : bodies_[x].radius < bodies_[y].radius;
+    });
+    const double tight = tolerance / 1024;
+    std::size_t first_of_class = 0;  // the first cluster of the current class
+    for (std::size_t r = 0; r < order.size(); ++r) {
+      const std::size_t k = order[r];
+      if (r > 0 && class_of[k] != class_of[order[r - 1]]) first_of_class = clusters_.size();
+      body& b = bodies_[k];
+      bool joined = false;
+      for (std::size_t c = clusters_.size(); c-- > first_of_class && b.radius - clusters_[c].radius <= tight;) {
+        const double rms = fit(clusters_[c].leader, k);
+        if (rms <= tight) {
+          b.cluster = c, b.to_leader = rms, joined = true;
+          clusters_[c].reach = std::max(clusters_[c].reach, rms);
+          break;
+        }
+      }
+      if (!joined) {
+        b.cluster = clusters_.size();
+        clusters_.push_back({k, b.radius, 0, false, {}, {}});
+      }
+      if (k < n_) clusters_[b.cluster].rows = true;
+      if (k >= n_) clusters_[b.cluster].columns.push_back(std::uint32_t(k - n_));
+      // Partners, once the class is complete.
+      if (r + 1 == order.size() || class_of[order[r + 1]] != class_of[k]) link(first_of_class);
+    }
+    stats_.clusters = clusters_.size();
+    // The pose's centroids, a tree per cluster.
+    for (std::size_t j = 0; j < n_; ++j) centres_.push_back(bodies_[n_ + j].centre);
+    leaf_of_.assign(n_, 0);
+    tree_of_.assign(n_, 0);
+    trees_.resize(clusters_.size());
+    for (std::size_t c = 0; c < clusters_.size(); ++c)
+      trees_[c].build(clusters_[c].columns, centres_, leaf_of_, std::uint32_t(c), tree_of_);
+    vec3d lo = bodies_[0].centre, hi = lo;
+    for (const auto& b : bodies_)
+      for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], b.centre[c]), hi[c] = std::max(hi[c], b.centre[c]);
+    largest_ = posetween::detail::norm(hi - lo);
+  }
+
+  double largest(std::size_t /*n*/) const override { return largest_; }
+
+  double cheapest(std::size_t i, const std::vector<double>& v, std::size_t k,
+                  std::vector<assignment_edge>& out) const override {
+    const auto& partners = clusters_[bodies_[i].cluster].partners;
+    for (const auto& p : partners)
+      if (!p.second) return assignment_costs::cheapest(i, v, k, out);  // pairs decided one by one
+    found_.clear();
+    for (const auto& p : partners) trees_[p.first].search(bodies_[i].centre, centres_, v, k + 1, found_);
+    double rest = std::numeric_limits<double>::infinity();
+    if (found_.size() > k) {
+      std::pop_heap(found_.begin(), found_.end());
+      rest = found_.back().key;
+      found_.pop_back();
+    }
+    out.clear();
+    for (const auto& f : found_) out.push_back(f.edge);
+    return rest;
+  }
+
+  void lowered(std::uint32_t j, const std::vector<double>& v) const override {
+    trees_[tree_of_[j]].lowered(leaf_of_[j], v);
+  }
+
+  void row(std::size_t i, std::vector<assignment_edge>& out) const override {
+    out.clear();
+    const body& a = bodies_[i];
+    for (const auto& [c, all] : clusters_[a.cluster].partners)
+      for (const std::uint32_t j : clusters_[c].columns)
+        if (all || allowed(i, n_ + j))
+          out.push_back({j, posetween::detail::norm(bodies_[n_ + j].centre - a.centre)});
+  }
+
+ private:
+  double fit(std::size_t x, std::size_t y) const {
+    ++stats_.fits;
+    const double rms = posetween::fit_rigid(bodies_[x].points, bodies_[y].points).rms;
+    return std::isnan(rms) ? std::numeric_limits<double>::infinity() : rms;
+  }
+
+  /// Whether START body x and pose body y have the same shape, from the
+  /// bounds when they decide it, else from their own fit.
+  bool allowed(std::size_t x, std::size_t y) const {
+    const body &a = bodies_[x], &b = bodies_[y];
+    const double between = leader_fit(a.cluster, b.cluster);
+    if (between + a.to_leader + b.to_leader <= tolerance_) return true;
+    if (between - a.to_leader - b.to_leader > tolerance_) return false;
+    return fit(x, y) <= tolerance_;
+  }
+
+  double leader_fit(std::size_t c1, std::size_t c2) const {
+    if (c1 == c2) return 0;
+    const auto it = leader_fits_.find({c1, c2});
+    return it != leader_fits_.end() ? it->second : fit(clusters_[c1].leader, clusters_[c2].leader);
+  }
+
+  /// Each cluster of the class (from `first`) with START members gets the
+  /// clusters with pose members whose parts may be its parts' partners.
+  /// The class's clusters are in order of radius, and a pair's radii differ
+  /// by at most the fit's rms: only a window of them is fitted.
+  void link(std::size_t first) {
+    double reach = 0;
+    for (std::size_t c = first; c < clusters_.size(); ++c) reach = std::max(reach, clusters_[c].reach);
+    std::size_t lo = first;
+    for (std::size_t c1 = first; c1 < clusters_.size(); ++c1) {
+      if (!clusters_[c1].rows) continue;
+      const double window = tolerance_ + clusters_[c1].reach + reach;
+      while (clusters_[lo].radius < clusters_[c1].radius - window) ++lo;
+      for (std::size_t c2 = lo; c2 < clusters_.size() && clusters_[c2].radius <= clusters_[c1].radius + window; ++c2) {
+        if (clusters_[c2].columns.empty()) continue;
+        const double slack = clusters_[c1].reach + clusters_[c2].reach;
+        if (std::abs(clusters_[c1].radius - clusters_[c2].radius) > tolerance_ + slack) continue;
+        const double between = c1 == c2 ? 0 : fit(clusters_[c1].leader, clusters_[c2].leader);
+        if (between - slack > tolerance_) continue;
+        if (c1 != c2) leader_fits_[{c1, c2}] = between;
+        clusters_[c1].partners.emplace_back(c2, between + slack <= tolerance_);
+      }
+    }
+  }
+
+  /// Every class must hold as many parts on both sides.
+  void check_counts(const scene_parts& a, const scene_parts& b, const std::vector<std::size_t>& class_of,
+                    std::size_t count) const {
+    std::vector<std::size_t> in_a(count, 0), in_b(count, 0), example(count, 0);
+    for (std::size_t k = 0; k < 2 * n_; ++k) {
+      if (in_a[class_of[k]] + in_b[class_of[k]] == 0) example[class_of[k]] = k;
+      ++(k < n_ ? in_a : in_b)[class_of[k]];
+    }
+    for (std::size_t c = 0; c < count; ++c)
+      if (in_a[c] != in_b[c]) {
+        const std::size_t k = example[c];
+        const std::string& name = (k < n_ ? a : b).parts[k % n_].name;
+        throw io_error(b.path + ": " + std::to_string(in_b[c]) + " of its parts have the faces of part '" + name +
+                       "' of " + (k < n_ ? a : b).path + ", " + a.path + " has " + std::to_string(in_a[c]) +
+                       ", so its parts cannot all be paired with parts of the same shape (--match-parts nearest)");
+      }
+  }
+
+  std::size_t n_;
+  double tolerance_;
+  nearest_stats& stats_;
+  std::vector<body> bodies_;  // START's n parts, then the pose's
+  std::vector<cluster> clusters_;
+  std::map<std::pair<std::size_t, std::size_t>, double> leader_fits_;
+  std::vector<vec3d> centres_;  // the pose's centroids
+  mutable std::vector<column_tree> trees_;  // per cluster; lowered() keeps their bounds tight
+  std::vector<std::uint32_t> leaf_of_, tree_of_;
+  mutable std::vector<column_tree::found> found_;
+  double largest_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::size_t> pair_nearest(const scene_parts& a, const scene_parts& b, double tolerance,
+                                      nearest_stats* stats) {
+  if (a.parts.size() != b.parts.size())
+    throw io_error(b.path + ": has " + std::to_string(b.parts.size()) + " parts, " + a.path + " has " +
+                   std::to_string(a.parts.size()));
+  nearest_stats ignored;
+  const shapes problem(a, b, tolerance, stats ? *stats : ignored);
+  const auto pairs = solve_assignment(problem, a.parts.size());
+  if (pairs.empty())
+    throw io_error(b.path + ": its parts cannot all be paired with " + a.path +
+                   "'s parts of the same shape (same faces, rigid within the tolerance)");
+  return pairs;
+}
+
+}  // namespace posetween::scene
