@@ -160,7 +160,43 @@ template <class T> quat<T> quat<T>::from_rotation_vector(const vec3<T>& v) {
 
 template <class T> quat<T> quat<T>::from_matrix(const mat3<T>& m) {
   using W = detail::wide<T>;
-  // Maximise trace(R^T m): Horn's matrix of S = m^T, and S[i][j] = m_ji is
+  // A rotation to rounding (|m^T m - I| within 64 ulps, det > 0), the
+  // common case: Shepperd's method (1978), from the largest of the four
+  // squared components, is accurate to a few ulps there and ~30x cheaper
+  // than the eigenvector below.
+  {
+    const auto r = [&](int row, int col) { return W(m[col][row]); };
+    W off = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        W d = r(0, i) * r(0, j) + r(1, i) * r(1, j) + r(2, i) * r(2, j) - (i == j ? W(1) : W(0));
+        off += d * d;
+      }
+    const W det = r(0, 0) * (r(1, 1) * r(2, 2) - r(1, 2) * r(2, 1)) - r(0, 1) * (r(1, 0) * r(2, 2) - r(1, 2) * r(2, 0)) +
+                  r(0, 2) * (r(1, 0) * r(2, 1) - r(1, 1) * r(2, 0));
+    const W limit = W(64) * W(detail::eps<T>());
+    if (det > W(0) && off <= limit * limit) {
+      const W t = r(0, 0) + r(1, 1) + r(2, 2);
+      W q[4];  // w, x, y, z
+      if (t >= r(0, 0) && t >= r(1, 1) && t >= r(2, 2)) {
+        const W w = std::sqrt(W(1) + t) / W(2), k = W(1) / (W(4) * w);
+        q[0] = w, q[1] = (r(2, 1) - r(1, 2)) * k, q[2] = (r(0, 2) - r(2, 0)) * k, q[3] = (r(1, 0) - r(0, 1)) * k;
+      } else if (r(0, 0) >= r(1, 1) && r(0, 0) >= r(2, 2)) {
+        const W x = std::sqrt(W(1) + r(0, 0) - r(1, 1) - r(2, 2)) / W(2), k = W(1) / (W(4) * x);
+        q[0] = (r(2, 1) - r(1, 2)) * k, q[1] = x, q[2] = (r(0, 1) + r(1, 0)) * k, q[3] = (r(0, 2) + r(2, 0)) * k;
+      } else if (r(1, 1) >= r(2, 2)) {
+        const W y = std::sqrt(W(1) - r(0, 0) + r(1, 1) - r(2, 2)) / W(2), k = W(1) / (W(4) * y);
+        q[0] = (r(0, 2) - r(2, 0)) * k, q[1] = (r(0, 1) + r(1, 0)) * k, q[2] = y, q[3] = (r(1, 2) + r(2, 1)) * k;
+      } else {
+        const W z = std::sqrt(W(1) - r(0, 0) - r(1, 1) + r(2, 2)) / W(2), k = W(1) / (W(4) * z);
+        q[0] = (r(1, 0) - r(0, 1)) * k, q[1] = (r(0, 2) + r(2, 0)) * k, q[2] = (r(1, 2) + r(2, 1)) * k, q[3] = z;
+      }
+      const W n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      const W sign = q[0] < W(0) ? W(-1) : W(1);  // the w >= 0 representative
+      return {T(q[1] * sign / n), T(q[2] * sign / n), T(q[3] * sign / n), T(q[0] * sign / n)};
+    }
+  }
+  // Otherwise the nearest rotation: maximise trace(R^T m): Horn's matrix of S = m^T, and S[i][j] = m_ji is
   // GLM's m[i][j] (column i, row j).
   detail::cross_covariance<W> s{};
   for (std::size_t i = 0; i < 3; ++i)
