@@ -292,10 +292,10 @@ class shapes final : public assignment_costs {
   void link(std::size_t first) {
     double reach = 0;
     for (std::size_t c = first; c < clusters_.size(); ++c) reach = std::max(reach, clusters_[c].reach);
+    const double window = tolerance_ + 2 * reach;  // one window for all, so that lo only moves up
     std::size_t lo = first;
     for (std::size_t c1 = first; c1 < clusters_.size(); ++c1) {
       if (!clusters_[c1].rows) continue;
-      const double window = tolerance_ + clusters_[c1].reach + reach;
       while (clusters_[lo].radius < clusters_[c1].radius - window) ++lo;
       for (std::size_t c2 = lo; c2 < clusters_.size() && clusters_[c2].radius <= clusters_[c1].radius + window; ++c2) {
         if (clusters_[c2].columns.empty()) continue;
