@@ -69,9 +69,21 @@ class solver {
     // (measured on bench/parts_bench.py's scenes: smaller steps or a smaller
     // end save the exact stage little and cost the auction more).
     for (double eps = largest_ / 8; eps > largest_ * 1e-7; eps /= 4) {
+      // A pair of the last phase that is within the new epsilon of its
+      // row's best stays (epsilon complementary slackness holds for it);
+      // the other rows bid again.
       std::fill(owner.begin(), owner.end(), none);
-      queue.resize(n_);
-      for (std::size_t i = 0; i < n_; ++i) queue[i] = std::uint32_t(n_ - 1 - i);
+      queue.clear();
+      for (std::size_t i = n_; i-- > 0;) {
+        const std::uint32_t j = col_of_[i];
+        double least = bound_[i], paired = inf;
+        for (const auto& e : candidates_[i]) {
+          least = std::min(least, e.cost - v_[e.column]);
+          if (e.column == j) paired = e.cost - v_[e.column];
+        }
+        if (j != none && paired <= least + eps) owner[j] = std::uint32_t(i);
+        else queue.push_back(std::uint32_t(i));
+      }
       for (std::size_t bids = 0; !queue.empty(); ++bids) {
         if (bids > 64 * n_) return;
         const std::uint32_t i = queue.back();
