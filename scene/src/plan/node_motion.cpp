@@ -133,6 +133,8 @@ glm::dmat4 node_tracks::world(std::size_t n, double t) const {
 }
 
 posetween::rigidd node_tracks::world_motion(std::size_t n, double t) const {
+  const track& tr = tracks_[n];
+  if (tr.parent < 0) return tr.still ? posetween::rigidd::identity() : tr.path.at(t);  // W(t) W0^-1 = M(t) L0 L0^-1
   posetween::rigidd x;
   vec3d s;
   decompose(world(n, t) * glm::inverse(tracks_[n].world0), x, s);

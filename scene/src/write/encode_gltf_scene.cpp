@@ -191,28 +191,37 @@ std::string pack_into_bin(json& doc, const document& d, const std::string& path)
   return bin;
 }
 
-/// Each node's local transform at each frame: W_parent(t)^-1 W(t), with
-/// W(t) = motion(t) W(0) for moving parts and W_parent(t) L(0) otherwise.
-std::vector<std::vector<glm::dmat4>> local_transforms(const std::vector<scene_node>& nodes, const scene_motion& m) {
+/// The local transform at each frame, W_parent(t)^-1 W(t), of each node
+/// that moves and has a parent (empty for the others), with W(t) =
+/// motion(t) W(0) for moving parts and W_parent(t) L(0) otherwise (world
+/// transforms kept only for nodes with children); `reached` says which
+/// nodes the hierarchy reaches.
+std::vector<std::vector<glm::dmat4>> local_transforms(const std::vector<scene_node>& nodes, const scene_motion& m,
+                                                      std::vector<bool>& reached) {
   const std::size_t frames = m.times.size();
   std::vector<std::vector<glm::dmat4>> world(nodes.size()), local(nodes.size());
+  std::vector<bool> parent(nodes.size(), false);
+  for (const auto& x : nodes)
+    if (x.parent >= 0 && std::size_t(x.parent) < nodes.size()) parent[std::size_t(x.parent)] = true;
   // Parents come before children in a depth-first visit; nodes are indexed
   // as in the file, so walk until every reachable node is done.
-  std::vector<bool> done(nodes.size(), false);
+  reached.assign(nodes.size(), false);
   for (bool progress = true; progress;) {
     progress = false;
     for (std::size_t n = 0; n < nodes.size(); ++n) {
-      if (done[n]) continue;
+      if (reached[n]) continue;
       const int p = nodes[n].parent;
-      if (p >= 0 && !done[std::size_t(p)]) continue;
-      world[n].resize(frames);
-      local[n].resize(frames);
-      for (std::size_t k = 0; k < frames; ++k) {
-        const glm::dmat4 parent = p >= 0 ? world[std::size_t(p)][k] : glm::dmat4(1.0);
-        world[n][k] = m.motions[n].empty() ? parent * nodes[n].local : m.motions[n][k].matrix() * nodes[n].world;
-        local[n][k] = m.motions[n].empty() ? nodes[n].local : glm::inverse(parent) * world[n][k];
+      if (p >= 0 && !reached[std::size_t(p)]) continue;
+      const bool moving = !m.motions[n].empty();
+      if (parent[n]) world[n].resize(frames);
+      if (moving && p >= 0) local[n].resize(frames);
+      for (std::size_t k = 0; k < frames && (parent[n] || (moving && p >= 0)); ++k) {
+        const glm::dmat4 up = p >= 0 ? world[std::size_t(p)][k] : glm::dmat4(1.0);
+        const glm::dmat4 w = moving ? m.motions[n][k].matrix() * nodes[n].world : up * nodes[n].local;
+        if (parent[n]) world[n][k] = w;
+        if (moving && p >= 0) local[n][k] = glm::inverse(up) * w;
       }
-      done[n] = progress = true;
+      reached[n] = progress = true;
     }
   }
   return local;
@@ -224,6 +233,61 @@ bool moves(const std::vector<glm::dmat4>& local, const glm::dmat4& start) {
       for (int r = 0; r < 4; ++r)
         if (std::abs(m[c][r] - start[c][r]) > 1e-12 * (1 + std::abs(start[c][r]))) return true;
   return false;
+}
+
+/// A node's local translations and rotations, one per frame (its scale
+/// stays START's), as the file will hold them.
+struct trs_track {
+  bool animated = false;  // the hierarchy reaches it
+  bool moves = false;     // some frame differs from START
+  bool trs = true;        // every frame has a translation-rotation form
+  std::vector<float> translations, rotations;
+};
+
+/// Every node's track. A still node's is its START TRS; a moving root's its
+/// START TRS moved by the rigid motion, without matrices (M T0 R0 S0 =
+/// (M T0 R0) S0: translation M(t0), rotation M.q q0); a moving child's from
+/// the matrices W_parent^-1 W.
+std::vector<trs_track> trs_tracks(const std::vector<scene_node>& nodes, const scene_motion& m,
+                                  const std::vector<std::vector<glm::dmat4>>& local,
+                                  const std::vector<bool>& reached) {
+  std::vector<trs_track> out(nodes.size());
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (!reached[n]) continue;
+    const bool still = m.motions[n].empty(), root = nodes[n].parent < 0;
+    trs_track& track = out[n];
+    track.animated = true;
+    const std::size_t frames = m.times.size();
+    track.translations.reserve(3 * frames);
+    track.rotations.reserve(4 * frames);
+    vec3d t0, s0;
+    posetween::quatd q0;
+    const bool start_trs = decompose(nodes[n].local, t0, q0, s0);
+    posetween::quatd previous{0, 0, 0, 1};
+    for (std::size_t k = 0; k < frames; ++k) {
+      vec3d t, s;
+      posetween::quatd q;
+      bool ok = start_trs;
+      if (still) {
+        t = t0, q = q0;
+      } else if (root) {
+        t = m.motions[n][k].apply(t0);
+        q = (m.motions[n][k].rotation * q0).normalized();
+        track.moves = track.moves || posetween::detail::norm(t - t0) > 1e-12 * (1 + posetween::detail::norm(t0)) ||
+                      std::min(posetween::detail::norm(q.vec() - q0.vec()) + std::abs(q.w - q0.w),
+                               posetween::detail::norm(q.vec() + q0.vec()) + std::abs(q.w + q0.w)) > 1e-12;
+      } else {
+        ok = decompose(local[n][k], t, q, s);
+        track.moves = track.moves || moves({local[n][k]}, nodes[n].local);
+      }
+      track.trs = track.trs && ok;
+      if (k > 0 && dot(q, previous) < 0) q = -q;  // one hemisphere, for engines that interpolate components
+      previous = q;
+      track.translations.insert(track.translations.end(), {float(t.x), float(t.y), float(t.z)});
+      track.rotations.insert(track.rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -256,26 +320,20 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   for (const double t : motion.times) times.push_back(float(t));
   const int input = add.accessor(times, "SCALAR", 1, true);
   json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
-  const auto local = local_transforms(nodes, motion);
+  std::vector<bool> reached;
+  const auto local = local_transforms(nodes, motion, reached);
+  const auto tracks = trs_tracks(nodes, motion, local, reached);
   // Nothing moves: the mesh nodes still get (constant) keys, so that the
   // animation lasts its frames (a render of a still scene, a camera path).
   bool any = false;
-  for (std::size_t n = 0; n < nodes.size(); ++n) any = any || (!local[n].empty() && moves(local[n], nodes[n].local));
+  for (const auto& tr : tracks) any = any || tr.moves;
   for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (local[n].empty() || (any ? !moves(local[n], nodes[n].local) : nodes[n].mesh < 0)) continue;
-    std::vector<float> tr, ro;
-    posetween::quatd previous{0, 0, 0, 1};
-    for (std::size_t k = 0; k < local[n].size(); ++k) {
-      vec3d t, s;
-      posetween::quatd q;
-      if (!decompose(local[n][k], t, q, s))
-        fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
-                              ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
-      if (k > 0 && dot(q, previous) < 0) q = -q;  // one hemisphere, for engines that interpolate components
-      previous = q;
-      tr.insert(tr.end(), {float(t.x), float(t.y), float(t.z)});
-      ro.insert(ro.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
-    }
+    if (!tracks[n].animated || (any ? !tracks[n].moves : nodes[n].mesh < 0)) continue;
+    if (!tracks[n].trs)
+      fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
+                            ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
+    const std::vector<float>& tr = tracks[n].translations;
+    const std::vector<float>& ro = tracks[n].rotations;
     json& node = doc["nodes"][n];
     if (node.contains("matrix")) {  // animated nodes must use TRS
       vec3d t, s;
