@@ -1329,6 +1329,37 @@ class scenes(cli_case):
         self.assert_fails(1, self.path("in", "s.obj"), self.path("in", "e.obj"), "-n", 5, "-o", self.path("w", "f%d.obj"),
                           "--parts", "whole", says=["not a rigid motion"])
 
+    def test_obj_line_and_point_elements_stay_in_obj_frames(self):
+        """'l' and 'p' elements (a wireframe, a marker) with no o, g or mtllib:
+        OBJ frames copy them; other outputs say that they cannot hold them."""
+        v, f = mf.box()
+        move = rigid_motion([0, 0, 1.0], [1, 2, 3])
+        def write(path, p):
+            with open(path, "w") as out:
+                for x in p:
+                    out.write("v %.17g %.17g %.17g\n" % tuple(x))
+                for tri in f:
+                    out.write("f %s\n" % " ".join(str(t + 1) for t in tri))
+                out.write("l 1 2 3 4\nl 5 6\np 7\n")
+        write(self.path("s.obj"), v)
+        write(self.path("e.obj"), apply(move, v))
+        out, err = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"))
+        self.assertNotIn("warning", err)
+        for k in range(3):
+            lines = open(self.path("o", "f%d.obj" % k)).read().splitlines()
+            self.assertEqual([l for l in lines if l[:2] in ("l ", "p ")], ["l 1 2 3 4", "l 5 6", "p 7"])
+        close(mf.read_obj(self.path("o", "f2.obj"))[0], apply(move, v), 2e-6)
+        for target, where in (("f%d.stl", "STL frames (faces only)"), ("anim.glb", "the animated GLB (faces only)"),
+                              ("w%d.obj", "OBJ frames of --parts whole (plain frames)")):
+            extra = ("--parts", "whole") if target.startswith("w") else ()
+            _, err = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", 3, "-o", self.path("x", target), *extra)
+            self.assertIn("warning: %s: its 2 'l' (line) elements and 1 'p' (point) element are not in %s" %
+                          (self.path("s.obj"), where), err)
+        self.assertFalse(any(l.startswith(("l ", "p ")) for l in open(self.path("x", "w0.obj"))))
+        # The warning is in the report too.
+        out, _ = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", 3, "-o", self.path("y", "f%d.stl"), "--json")
+        self.assertTrue(any("'p' (point) element" in w for w in json.loads(out)["warnings"]))
+
     def test_components_split_single_mesh_formats(self):
         v, f = mf.box()
         a = rigid_motion([0, 1.0, 0], [0, 0, 3])

@@ -7,6 +7,7 @@
 #include <posetween/scene/options.hpp>
 
 #include "common/console.hpp"
+#include "common/formats.hpp"
 #include "job/poses.hpp"
 #include "job/report_figures.hpp"
 #include "job/settings.hpp"
@@ -70,6 +71,25 @@ run_figures run_figures_of(const job& j, const motion_plan& plan, const output_s
   return d;
 }
 
+/// START's OBJ line and point elements reach OBJ frames only (copied with
+/// START's lines); any other output is told without them.
+void warn_dropped_elements(const std::string& start_path, const scene_data& start, const output_spec& spec,
+                           const teller& say) {
+  if (start.obj_lines + start.obj_points == 0) return;
+  if (spec.pattern && spec.format == mesh_format::obj && spec.keep_obj_lines) return;
+  std::string what;
+  if (start.obj_lines) what = std::to_string(start.obj_lines) + " 'l' (line) element" + (start.obj_lines > 1 ? "s" : "");
+  if (start.obj_lines && start.obj_points) what += " and ";
+  if (start.obj_points)
+    what += std::to_string(start.obj_points) + " 'p' (point) element" + (start.obj_points > 1 ? "s" : "");
+  const bool obj = spec.pattern && spec.format == mesh_format::obj;
+  const std::string output = obj            ? std::string("OBJ frames of --parts whole (plain frames)")
+                             : spec.pattern ? std::string(name_of(spec.format)) + " frames (faces only)"
+                                            : std::string("the animated ") + name_of(spec.format) + " (faces only)";
+  say.warn(start_path + ": its " + what + (start.obj_lines + start.obj_points > 1 ? " are" : " is") + " not in " + output +
+           "; OBJ frames " + (obj ? "of other --parts modes " : "") + "keep them");
+}
+
 /// The planned outputs written and moved into place.
 void write_outputs(const job& j, const motion_plan& plan, const scene_data& start, const output_spec& spec,
                    const std::vector<std::string>& finals, const events& e) {
@@ -99,6 +119,7 @@ void run(const job& j, const events& e, report& out) {
   const auto t0 = clock::now();
   poses in = read_poses(j, say);
   const scene_data& start = in.start;
+  warn_dropped_elements(j.inputs[0], start, spec, say);
   const auto t1 = clock::now();
   if (e.cancelled && e.cancelled()) throw interrupted_error("interrupted");
 

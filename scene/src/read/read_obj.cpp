@@ -128,6 +128,10 @@ class obj_parser {
       normals_.emplace_back(c[0], c[1], c[2]);
     } else if (k == "f") {
       face(p, end, number);
+    } else if (k == "l") {
+      ++lines_;
+    } else if (k == "p") {
+      ++points_;
     } else if (k == "o" || k == "g") {
       while (p < end && space(*p)) ++p;
       const char* e = end;
@@ -138,6 +142,8 @@ class obj_parser {
 
   scene_data finish() {
     scene_data out;
+    out.obj_lines = lines_;
+    out.obj_points = points_;
     mesh& m = out.geometry;
     for (std::size_t i = 0; i < scan_.vertices.size(); ++i)
       if (!posetween::detail::finite(scan_.vertices[i]))
@@ -218,7 +224,7 @@ class obj_parser {
   std::vector<vec3d> normals_;
   std::vector<std::uint32_t> sizes_;
   std::vector<corner> corners_;
-  std::size_t short_faces_ = 0;
+  std::size_t short_faces_ = 0, lines_ = 0, points_ = 0;
 };
 
 }  // namespace

@@ -89,7 +89,7 @@ obj_template::obj_template(const std::string& start_path, std::size_t vertices, 
       const fs::path rel = fs::relative(fs::weakly_canonical(from / name, ec), fs::weakly_canonical(to, ec), ec);
       lines_.push_back({kind::text, "mtllib " + (ec || rel.empty() ? name : rel.generic_string())});
     } else {
-      worth_ = worth_ || key == "usemtl" || key == "o" || key == "g";
+      worth_ = worth_ || key == "usemtl" || key == "o" || key == "g" || key == "l" || key == "p";
       lines_.push_back({kind::text, l});
     }
   }

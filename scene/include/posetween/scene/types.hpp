@@ -59,6 +59,9 @@ struct scene_data {
   std::vector<part> parts;
   std::vector<scene_node> nodes;
   std::vector<std::string> warnings;  // for the user, without the file name
+  /// OBJ 'l' (line) and 'p' (point) elements: not read as geometry; OBJ
+  /// frames of an OBJ START copy them with its other lines.
+  std::size_t obj_lines = 0, obj_points = 0;
 };
 
 /// The offset of each face's first corner in face_indices (and the total at
