@@ -85,4 +85,22 @@ with tempfile.TemporaryDirectory() as tmp:
     put("read_glb", "hierarchy.glb", (tmp / "s.glb").read_bytes())
     meshfiles.write_gltf(tmp / "t.gltf", v, faces, translation=[1, 0, 0], parent_translation=[0, 1, 0])
     put("read_gltf", "parent.gltf", (tmp / "t.gltf").read_bytes())
+    # Syntax read since issue 23: OBJ numbers with '+' and 'l'/'p' elements;
+    # OFF comments before the keyword; an old exporter's PLY header line;
+    # glTF strips, fans and points.
+    put("read_obj", "plus_lines_points.obj", b"v +1 +2. +3.0\nv .5 -0 2e0\nv 0 1 0\nf 1 2 3\nl 1 2 3\nl 3 1\np 2\n")
+    put("read_off", "comments_first.off", b"# Output of a CGAL tool\n\nOFF\n# counts\n3 1 0\n# vertices\n0 0 0\n"
+                                          b"1 0 0\n0 1 0\n3 0 1 2 # a face\n")
+    put("read_ply", "old_exporter.ply",
+        b"ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org, source file: 'x.blend'\n"
+        b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+        b"property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    import json
+    for name, modes in (("strip_fan.gltf", (5, 6)), ("points_lines.gltf", (0, 1))):
+        meshfiles.write_gltf_scene(tmp / name, [{"name": "a", "mesh": 0}, {"name": "b", "mesh": 1}], [0, 1],
+                                   [(v, faces, None, None), (v, faces, None, None)])
+        doc = json.loads((tmp / name).read_text())
+        for mesh, mode in zip(doc["meshes"], modes):
+            mesh["primitives"][0]["mode"] = mode
+        put("read_gltf", name, json.dumps(doc).encode())
 print("seeds written to", corpus)

@@ -123,7 +123,7 @@ header parse_header(const std::string& path, const std::string& bytes) {
       // Blender 2.47 wrote "Created by Blender3D 247 - www.blender.org, ..."
       // without 'comment': a line of no known kind is a note, as assimp and
       // trimesh read it; the body must still match the header.
-      h.skipped.push_back(line.substr(0, 60));
+      h.skipped.push_back(line.size() > 60 ? line.substr(0, 57) + "..." : line);
     }
   }
   if (!has_format) fail(path, "a PLY header without a 'format' line");
