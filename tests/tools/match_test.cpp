@@ -2,6 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "match/match.hpp"
+#include "match/nearest.hpp"
+
+#include <posetween/quat.hpp>
 
 using namespace posetween::scene;
 
@@ -88,4 +91,40 @@ TEST_CASE("match: parts paired by name, order and least travel", "[stages][match
   } catch (const io_error& e) {
     CHECK_THAT(e.what(), Catch::Contains("missing here: z") && Catch::Contains("not in a.gltf: w"));
   }
+}
+
+TEST_CASE("match: nearest fits each part once when all are congruent, and finds a shuffle", "[stages][match]") {
+  // 300 copies of one triangle, each turned its own way; the pose lists them
+  // shuffled, each moved by less than half their spacing: the least travel
+  // pairs every part with its own copy.
+  const std::size_t n = 300;
+  scene_data a, b;
+  std::vector<std::size_t> shuffle(n);
+  for (std::size_t q = 0; q < n; ++q) shuffle[q] = (q * 7 + 3) % n;  // b's part q is a's part shuffle[q]
+  auto add = [](scene_data& s, std::size_t k, double dx) {
+    part p;
+    p.name = "t" + std::to_string(s.parts.size());
+    const posetween::quatd r = posetween::quatd::from_axis_angle({1.0, double(k % 5), 2.0}, 0.01 * double(k));
+    const vec3d at(10.0 * double(k % 20) + dx, 10.0 * double(k / 20), 0.0);
+    for (const vec3d& c : {vec3d(0, 0, 0), vec3d(2, 0, 0), vec3d(0, 1, 0)}) {
+      p.vertices.push_back(std::uint32_t(s.geometry.positions.size()));
+      s.geometry.positions.push_back(r.rotate(c) + at);
+    }
+    p.faces.push_back(std::uint32_t(s.geometry.face_sizes.size()));
+    s.geometry.face_sizes.push_back(3);
+    s.geometry.face_indices.insert(s.geometry.face_indices.end(), p.vertices.begin(), p.vertices.end());
+    s.parts.push_back(p);
+  };
+  for (std::size_t k = 0; k < n; ++k) add(a, k, 0.0);
+  for (std::size_t q = 0; q < n; ++q) add(b, shuffle[q], 1.5);
+  const std::string pa = "a.gltf", pb = "b.gltf";
+  nearest_stats stats;
+  const auto pairs = pair_nearest({a, a.parts, pa}, {b, b.parts, pb}, 1e-6, &stats);
+  CHECK(stats.classes == 1);
+  CHECK(stats.clusters == 1);
+  CHECK(stats.fits == 2 * n - 1);  // each part against the cluster's first, nothing pairwise
+  for (std::size_t q = 0; q < n; ++q) CHECK(pairs[shuffle[q]] == q);
+  // A part bent out of shape has no partner of its shape: refused.
+  b.geometry.positions[b.parts[0].vertices[1]].z += 0.5;
+  CHECK_THROWS_AS(pair_nearest({a, a.parts, pa}, {b, b.parts, pb}, 1e-6), io_error);
 }
