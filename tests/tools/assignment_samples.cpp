@@ -58,19 +58,8 @@ int main() {
       std::cin >> t;
       c = t == "inf" ? assignment_forbidden : std::stod(t);
     }
-    // The dense form asks rows through the generic cheapest(); per_row small
-    // makes the solver choose candidates again and again.
-    struct dense final : assignment_costs {
-      const std::vector<double>& c;
-      std::size_t n;
-      dense(const std::vector<double>& cost, std::size_t size) : c(cost), n(size) {}
-      void row(std::size_t i, std::vector<assignment_edge>& out) const override {
-        out.clear();
-        for (std::size_t j = 0; j < n; ++j)
-          if (c[i * n + j] != assignment_forbidden) out.push_back({std::uint32_t(j), c[i * n + j]});
-      }
-    } problem(cost, n);
-    const auto columns = solve_assignment(problem, n, per_row);
+    // A small per_row makes the solver choose candidates again and again.
+    const auto columns = solve_assignment(cost, n, per_row);
     if (columns.empty()) std::cout << "none\n";
     else print(columns);
     return 0;

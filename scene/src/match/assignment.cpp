@@ -21,10 +21,9 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 /// them all); every pair (i, col_of[i]) has reduced cost 0 (to rounding).
 class solver {
  public:
-  solver(const assignment_costs& costs, std::size_t n, std::size_t per_row, assignment_stats& stats)
-      : costs_(costs), n_(n), per_row_(std::max<std::size_t>(per_row, 2)), stats_(stats), candidates_(n),
-        keep_(n, per_row_), bound_(n, inf), u_(n, 0), v_(n, 0), col_of_(n, none), row_of_(n, none), d_(n, inf),
-        pred_(n, none), seen_(n, 0), mark_(n, 0) {}
+  solver(const assignment_costs& costs, std::size_t n, std::size_t per_row)
+      : costs_(costs), n_(n), candidates_(n), keep_(n, std::max<std::size_t>(per_row, 2)), bound_(n, inf), u_(n, 0),
+        v_(n, 0), col_of_(n, none), row_of_(n, none), d_(n, inf), pred_(n, none), seen_(n, 0) {}
 
   std::vector<std::size_t> solve() {
     for (std::size_t i = 0; i < n_; ++i)
@@ -37,20 +36,17 @@ class solver {
       const std::uint32_t s = free_.back();
       free_.pop_back();
       if (!augment(s)) return {};
-      ++stats_.augmentations;
     }
-    for (const auto& c : candidates_) stats_.candidates += c.size();
     return std::vector<std::size_t>(col_of_.begin(), col_of_.end());
   }
 
  private:
   double reduced(std::size_t i, const assignment_edge& e) const { return e.cost - u_[i] - v_[e.column]; }
 
-  /// Chooses row i's candidates again: its keep_[i] pairs of least c - v
-  /// (and its paired column), bound_[i] the least c - v of the rest; the
-  /// next choice keeps twice as many. False if the row has no allowed pair.
+  /// Chooses row i's candidates again: its keep_[i] pairs of least c - v,
+  /// bound_[i] the least c - v of the rest; with `grow`, the next choice
+  /// keeps twice as many. False if the row has no allowed pair.
   bool choose(std::size_t i, bool grow = true) {
-    ++stats_.chosen;
     bound_[i] = costs_.cheapest(i, v_, keep_[i], candidates_[i]);
     if (grow && bound_[i] < inf) keep_[i] *= 2;
     return !candidates_[i].empty();
@@ -106,7 +102,6 @@ class solver {
         costs_.lowered(j1, v_);
         if (owner[j1] != none) queue.push_back(owner[j1]);
         owner[j1] = i;
-        ++stats_.bids;
       }
       col_of_.assign(owner.size(), none);
       for (std::size_t j = 0; j < n_; ++j)
@@ -206,8 +201,7 @@ class solver {
   }
 
   const assignment_costs& costs_;
-  std::size_t n_, per_row_;
-  assignment_stats& stats_;
+  std::size_t n_;
   std::vector<std::vector<assignment_edge>> candidates_;
   std::vector<std::size_t> keep_;
   std::vector<double> bound_, u_, v_;
@@ -215,7 +209,7 @@ class solver {
   // One search's state (reset through touched_), and scratch.
   std::vector<double> d_;
   std::vector<std::uint32_t> pred_;
-  std::vector<char> seen_, mark_;
+  std::vector<char> seen_;
   std::vector<std::uint32_t> touched_, scanned_;
   double tolerance_ = 0, largest_ = 0;
 };
@@ -241,11 +235,11 @@ double assignment_costs::cheapest(std::size_t i, const std::vector<double>& v, s
                                   std::vector<assignment_edge>& out) const {
   row(i, out);
   if (out.size() <= k) return inf;
+  // out[k] becomes the (k + 1)-th least: the least of the rest.
   std::nth_element(out.begin(), out.begin() + long(k), out.end(), [&](const assignment_edge& a, const assignment_edge& b) {
     return a.cost - v[a.column] < b.cost - v[b.column];
   });
-  double rest = inf;
-  for (std::size_t e = k; e < out.size(); ++e) rest = std::min(rest, out[e].cost - v[out[e].column]);
+  const double rest = out[k].cost - v[out[k].column];
   out.resize(k);
   return rest;
 }
@@ -260,15 +254,13 @@ double assignment_costs::largest(std::size_t n) const {
   return out;
 }
 
-std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row,
-                                          assignment_stats* stats) {
-  assignment_stats ignored;
+std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row) {
   if (n == 0) return {};
-  return solver(costs, n, per_row, stats ? *stats : ignored).solve();
+  return solver(costs, n, per_row).solve();
 }
 
-std::vector<std::size_t> solve_assignment(const std::vector<double>& cost, std::size_t n, assignment_stats* stats) {
-  return solve_assignment(dense_costs(cost, n), n, 16, stats);
+std::vector<std::size_t> solve_assignment(const std::vector<double>& cost, std::size_t n, std::size_t per_row) {
+  return solve_assignment(dense_costs(cost, n), n, per_row);
 }
 
 }  // namespace posetween::scene

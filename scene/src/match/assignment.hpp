@@ -52,26 +52,16 @@ class assignment_costs {
   virtual void lowered(std::uint32_t /*j*/, const std::vector<double>& /*v*/) const {}
 };
 
-/// What the solver did, for tests and benchmarks.
-struct assignment_stats {
-  std::size_t bids = 0;           // the auction's bids
-  std::size_t augmentations = 0;  // shortest-path searches that paired a row
-  std::size_t chosen = 0;         // rows asked for all their pairs (the candidates chosen again)
-  std::size_t candidates = 0;     // candidate pairs held at the end
-};
-
 /// The column of each of the `n` rows in a cheapest complete pairing, or an
 /// empty vector if there is no complete pairing of allowed pairs.
 /// `per_row` is the number of candidates each row starts with.
-std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row = 16,
-                                          assignment_stats* stats = nullptr);
+std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row = 16);
 
 /// A cost that forbids a pair in the dense form below.
 constexpr double assignment_forbidden = std::numeric_limits<double>::infinity();
 
 /// The dense form: cost[i * n + j] for row i and column j, infinite where
-/// the pair is forbidden.
-std::vector<std::size_t> solve_assignment(const std::vector<double>& cost, std::size_t n,
-                                          assignment_stats* stats = nullptr);
+/// the pair is forbidden (its rows asked through the generic cheapest()).
+std::vector<std::size_t> solve_assignment(const std::vector<double>& cost, std::size_t n, std::size_t per_row = 16);
 
 }  // namespace posetween::scene
