@@ -212,14 +212,14 @@ std::vector<std::vector<glm::dmat4>> local_transforms(const std::vector<scene_no
       if (reached[n]) continue;
       const int p = nodes[n].parent;
       if (p >= 0 && !reached[std::size_t(p)]) continue;
-      const bool moving = !m.motions[n].empty();
-      if (parent[n]) world[n].resize(frames);
-      if (moving && p >= 0) local[n].resize(frames);
-      for (std::size_t k = 0; k < frames && (parent[n] || (moving && p >= 0)); ++k) {
+      const bool moving = !m.motions[n].empty(), keep_world = parent[n], keep_local = moving && p >= 0;
+      if (keep_world) world[n].resize(frames);
+      if (keep_local) local[n].resize(frames);
+      for (std::size_t k = 0; k < frames && (keep_world || keep_local); ++k) {
         const glm::dmat4 up = p >= 0 ? world[std::size_t(p)][k] : glm::dmat4(1.0);
         const glm::dmat4 w = moving ? m.motions[n][k].matrix() * nodes[n].world : up * nodes[n].local;
-        if (parent[n]) world[n][k] = w;
-        if (moving && p >= 0) local[n][k] = glm::inverse(up) * w;
+        if (keep_world) world[n][k] = w;
+        if (keep_local) local[n][k] = glm::inverse(up) * w;
       }
       reached[n] = progress = true;
     }
@@ -227,42 +227,41 @@ std::vector<std::vector<glm::dmat4>> local_transforms(const std::vector<scene_no
   return local;
 }
 
-bool moves(const std::vector<glm::dmat4>& local, const glm::dmat4& start) {
-  for (const auto& m : local)
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r)
-        if (std::abs(m[c][r] - start[c][r]) > 1e-12 * (1 + std::abs(start[c][r]))) return true;
+bool differs(const glm::dmat4& m, const glm::dmat4& start) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (std::abs(m[c][r] - start[c][r]) > 1e-12 * (1 + std::abs(start[c][r]))) return true;
   return false;
 }
 
 /// A node's local translations and rotations, one per frame (its scale
 /// stays START's), as the file will hold them.
 struct trs_track {
-  bool animated = false;  // the hierarchy reaches it
-  bool moves = false;     // some frame differs from START
-  bool trs = true;        // every frame has a translation-rotation form
+  bool written = false;  // the animation holds it
+  bool trs = true;       // every frame has a translation-rotation form
   std::vector<float> translations, rotations;
 };
 
-/// Every node's track. A still node's is its START TRS; a moving root's its
-/// START TRS moved by the rigid motion, without matrices (M T0 R0 S0 =
-/// (M T0 R0) S0: translation M(t0), rotation M.q q0); a moving child's from
-/// the matrices W_parent^-1 W.
+/// The animation's tracks: every reached node that moves; when none does,
+/// every reached mesh node, still (so that the animation lasts its frames:
+/// a render of a still scene, a camera path). A still node's track is its
+/// START TRS; a moving root's its START TRS moved by the rigid motion,
+/// without matrices (M T0 R0 S0 = (M T0 R0) S0: translation M(t0),
+/// rotation M.q q0); a moving child's from the matrices W_parent^-1 W.
 std::vector<trs_track> trs_tracks(const std::vector<scene_node>& nodes, const scene_motion& m,
                                   const std::vector<std::vector<glm::dmat4>>& local,
                                   const std::vector<bool>& reached) {
   std::vector<trs_track> out(nodes.size());
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (!reached[n]) continue;
+  const std::size_t frames = m.times.size();
+  auto make = [&](std::size_t n) {
     const bool still = m.motions[n].empty(), root = nodes[n].parent < 0;
     trs_track& track = out[n];
-    track.animated = true;
-    const std::size_t frames = m.times.size();
     track.translations.reserve(3 * frames);
     track.rotations.reserve(4 * frames);
     vec3d t0, s0;
     posetween::quatd q0;
     const bool start_trs = decompose(nodes[n].local, t0, q0, s0);
+    bool moves = false;
     posetween::quatd previous{0, 0, 0, 1};
     for (std::size_t k = 0; k < frames; ++k) {
       vec3d t, s;
@@ -273,12 +272,12 @@ std::vector<trs_track> trs_tracks(const std::vector<scene_node>& nodes, const sc
       } else if (root) {
         t = m.motions[n][k].apply(t0);
         q = (m.motions[n][k].rotation * q0).normalized();
-        track.moves = track.moves || posetween::detail::norm(t - t0) > 1e-12 * (1 + posetween::detail::norm(t0)) ||
-                      std::min(posetween::detail::norm(q.vec() - q0.vec()) + std::abs(q.w - q0.w),
-                               posetween::detail::norm(q.vec() + q0.vec()) + std::abs(q.w + q0.w)) > 1e-12;
+        moves = moves || posetween::detail::norm(t - t0) > 1e-12 * (1 + posetween::detail::norm(t0)) ||
+                std::min(posetween::detail::norm(q.vec() - q0.vec()) + std::abs(q.w - q0.w),
+                         posetween::detail::norm(q.vec() + q0.vec()) + std::abs(q.w + q0.w)) > 1e-12;
       } else {
         ok = decompose(local[n][k], t, q, s);
-        track.moves = track.moves || moves({local[n][k]}, nodes[n].local);
+        moves = moves || differs(local[n][k], nodes[n].local);
       }
       track.trs = track.trs && ok;
       if (k > 0 && dot(q, previous) < 0) q = -q;  // one hemisphere, for engines that interpolate components
@@ -286,7 +285,21 @@ std::vector<trs_track> trs_tracks(const std::vector<scene_node>& nodes, const sc
       track.translations.insert(track.translations.end(), {float(t.x), float(t.y), float(t.z)});
       track.rotations.insert(track.rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
     }
-  }
+    return moves;
+  };
+  bool any = false;
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (reached[n] && !m.motions[n].empty()) {
+      out[n].written = make(n);
+      if (!out[n].written) out[n] = trs_track{};  // a motion that keeps START's pose: no channel
+      any = any || out[n].written;
+    }
+  if (!any)
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      if (reached[n] && nodes[n].mesh >= 0) {
+        make(n);
+        out[n].written = true;
+      }
   return out;
 }
 
@@ -323,12 +336,8 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   std::vector<bool> reached;
   const auto local = local_transforms(nodes, motion, reached);
   const auto tracks = trs_tracks(nodes, motion, local, reached);
-  // Nothing moves: the mesh nodes still get (constant) keys, so that the
-  // animation lasts its frames (a render of a still scene, a camera path).
-  bool any = false;
-  for (const auto& tr : tracks) any = any || tr.moves;
   for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (!tracks[n].animated || (any ? !tracks[n].moves : nodes[n].mesh < 0)) continue;
+    if (!tracks[n].written) continue;
     if (!tracks[n].trs)
       fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
                             ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
