@@ -75,14 +75,13 @@ run_figures run_figures_of(const job& j, const motion_plan& plan, const output_s
 /// START's lines); any other output is told without them.
 void warn_dropped_elements(const std::string& start_path, const scene_data& start, const output_spec& spec,
                            const teller& say) {
-  if (start.obj_lines + start.obj_points == 0) return;
-  if (spec.pattern && spec.format == mesh_format::obj && spec.keep_obj_lines) return;
+  const bool obj = spec.pattern && spec.format == mesh_format::obj;
+  if (start.obj_lines + start.obj_points == 0 || (obj && spec.keep_obj_lines)) return;
   std::string what;
   if (start.obj_lines) what = std::to_string(start.obj_lines) + " 'l' (line) element" + (start.obj_lines > 1 ? "s" : "");
   if (start.obj_lines && start.obj_points) what += " and ";
   if (start.obj_points)
     what += std::to_string(start.obj_points) + " 'p' (point) element" + (start.obj_points > 1 ? "s" : "");
-  const bool obj = spec.pattern && spec.format == mesh_format::obj;
   const std::string output = obj            ? std::string("OBJ frames of --parts whole (plain frames)")
                              : spec.pattern ? std::string(name_of(spec.format)) + " frames (faces only)"
                                             : std::string("the animated ") + name_of(spec.format) + " (faces only)";
