@@ -4,7 +4,10 @@ small valid files of every format and flavour tween_cli reads, made by
 tween_cli itself and by the tests' own writers. Run once; the seeds are
 committed (rerun after a reader learns a new feature).
 
-  make_seeds.py TWEEN_CLI
+  make_seeds.py TWEEN_CLI [DRACO_ENCODE]
+
+DRACO_ENCODE (build/.../tests/cli/draco_encode) adds the Draco-compressed
+glTF and GLB seeds (KHR_draco_mesh_compression).
 """
 import os
 import pathlib
@@ -103,4 +106,9 @@ with tempfile.TemporaryDirectory() as tmp:
         for mesh, mode in zip(doc["meshes"], modes):
             mesh["primitives"][0]["mode"] = mode
         put("read_gltf", name, json.dumps(doc).encode())
+    if len(sys.argv) > 2:  # two compressed parts, one with normals, one quantized
+        tris = [[f[0], f[i], f[i + 1]] for f in faces for i in range(1, len(f) - 1)]
+        for name, binary in (("draco.gltf", False), ("draco.glb", True)):
+            meshfiles.write_draco_gltf(tmp / name, sys.argv[2], [(v, tris, v, 0), (v + 2, tris, None, 8)], binary)
+            put("read_" + name.split(".")[1], name, (tmp / name).read_bytes())
 print("seeds written to", corpus)

@@ -7,14 +7,15 @@
 #   src/write  the encoders, the output files, the frame writers
 #   src/job    the whole job (run), its settings and its report
 #   src/common what several stages share (formats by extension, numbers)
-# Its public headers are include/posetween/scene/*.hpp; OpenMesh, tinygltf
-# and nlohmann stay private.
+# Its public headers are include/posetween/scene/*.hpp; OpenMesh, tinygltf,
+# draco and nlohmann stay private.
 if(NOT POSETWEEN_BUILD_FUZZERS)
   find_package(OpenMesh REQUIRED)
   find_package(TinyGLTF REQUIRED)
   set(TWEEN_OPENMESH OpenMeshCore)
   set(TWEEN_TINYGLTF TinyGLTF::TinyGLTF)
 endif()
+find_package(draco REQUIRED)      # KHR_draco_mesh_compression (Debian's libdraco-dev)
 find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geometry)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
@@ -22,7 +23,7 @@ find_package(Threads REQUIRED)
 add_library(posetween_scene STATIC
   src/common/formats.cpp src/common/console.cpp
   src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
-  src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp
+  src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp src/read/gltf_draco.cpp
   src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp
   src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/plan.cpp
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
@@ -37,7 +38,7 @@ target_include_directories(posetween_scene
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(posetween_scene
   PUBLIC posetween::posetween
-  PRIVATE Threads::Threads ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF}
+  PRIVATE Threads::Threads ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} draco::draco
           $<BUILD_INTERFACE:posetween_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           $<BUILD_INTERFACE:nanoflann::nanoflann>)
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property

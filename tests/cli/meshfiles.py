@@ -363,3 +363,61 @@ def node_world_matrices(doc, local=None):
     for r in doc["scenes"][doc.get("scene", 0)]["nodes"]:
         visit(r, np.eye(4))
     return world
+
+
+def write_draco_gltf(path, encoder, meshes, binary=False):
+    """A glTF (or GLB) of a node per mesh, each with one primitive compressed
+    with KHR_draco_mesh_compression by `encoder` (tests/tools/draco_encode,
+    on Debian's libdraco), with no uncompressed fallback. `meshes`: (v,
+    triangles, normals or None, bits) each; bits 0 keeps float32 positions
+    exactly. Returns the document written and the encoder's report for each
+    mesh (ids, points, triangles, min, max of what its bytes decode to)."""
+    import base64
+    import subprocess
+    import tempfile
+
+    blob, views, accessors, out_meshes, infos = b"", [], [], [], []
+    for v, tris, normals, bits in meshes:
+        with tempfile.TemporaryDirectory() as tmp:
+            src, drc = os.path.join(tmp, "in.txt"), os.path.join(tmp, "out.drc")
+            with open(src, "w") as out:
+                out.write("%d %d %d\n" % (len(v), len(tris), normals is not None))
+                for i, p in enumerate(np.asarray(v, dtype=np.float32)):
+                    row = list(p) + (list(np.asarray(normals[i], dtype=np.float32)) if normals is not None else [])
+                    out.write(" ".join("%.9g" % x for x in row) + "\n")
+                for t in tris:
+                    out.write("%d %d %d\n" % tuple(t))
+            cmd = [encoder, src, drc] + (["--quantize", str(bits)] if bits else [])
+            info = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+            with open(drc, "rb") as f:
+                data = f.read()
+        infos.append(info)
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data)})
+        blob += data + b"\0" * (-len(data) % 4)
+        first = len(accessors)
+        accessors.append({"componentType": 5125, "count": 3 * info["triangles"], "type": "SCALAR"})
+        accessors.append({"componentType": 5126, "count": info["points"], "type": "VEC3", "min": info["min"], "max": info["max"]})
+        attributes = {"POSITION": first + 1}
+        if normals is not None:
+            accessors.append({"componentType": 5126, "count": info["points"], "type": "VEC3"})
+            attributes["NORMAL"] = first + 2
+        out_meshes.append({"primitives": [{"attributes": attributes, "indices": first, "mode": 4, "extensions": {
+            "KHR_draco_mesh_compression": {"bufferView": len(views) - 1, "attributes": info["ids"]}}}]})
+    doc = {"asset": {"version": "2.0", "generator": "posetween tests"}, "scene": 0,
+           "scenes": [{"nodes": list(range(len(meshes)))}],
+           "nodes": [{"mesh": i, "name": "packed%d" % i} for i in range(len(meshes))],
+           "meshes": out_meshes, "bufferViews": views, "accessors": accessors,
+           "extensionsUsed": ["KHR_draco_mesh_compression"], "extensionsRequired": ["KHR_draco_mesh_compression"]}
+    if binary:
+        doc["buffers"] = [{"byteLength": len(blob)}]
+        text = json.dumps(doc).encode()
+        text += b" " * (-len(text) % 4)
+        data = struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(text) + 8 + len(blob))
+        data += struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(blob), 0x004E4942) + blob
+        with open(path, "wb") as f:
+            f.write(data)
+    else:
+        doc["buffers"] = [{"byteLength": len(blob), "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}]
+        with open(path, "w") as f:
+            json.dump(doc, f)
+    return doc, infos

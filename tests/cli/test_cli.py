@@ -447,6 +447,124 @@ class gltf(cli_case):
         close(mf.read_obj(self.path("x", "f0.obj"))[0], self.v, atol=1e-5)
 
 
+    # KHR_draco_mesh_compression (issue 23): files compressed by Debian's
+    # libdraco encoder (tests/tools/draco_encode), decoded by tween_cli.
+    def draco_tris(self):
+        return [[f[0], f[i], f[i + 1]] for f in self.faces for i in range(1, len(f) - 1)]
+
+    def assert_same_triangles(self, got_v, got_faces, want_v, want_tris, atol):
+        """The same surface up to the order of vertices and triangles (Draco
+        reorders both): every vertex within `atol` of its nearest wanted
+        one, and the triangles, named by those nearest vertices and turned
+        to start at their least, the same set with the same windings."""
+        from scipy.spatial import cKDTree
+        dist, near = cKDTree(want_v).query(got_v)
+        self.assertLessEqual(dist.max(), atol)
+        self.assertEqual(len(set(near)), len(want_v))
+        def canonical(t):
+            k = int(np.argmin(t))
+            return tuple(t[k:]) + tuple(t[:k])
+        got = sorted(canonical([int(near[i]) for i in f]) for f in got_faces)
+        self.assertEqual(got, sorted(canonical(list(t)) for t in want_tris))
+
+    def test_draco_compressed_gltf_reads_as_its_mesh(self):
+        # Two parts (a torus with normals, a smaller one beside it), END the
+        # same two turned and moved apart; lossless (float32 positions kept).
+        encoder = os.environ["DRACO_ENCODE"]
+        tris = self.draco_tris()
+        normals = self.v / np.linalg.norm(self.v, axis=1)[:, None]
+        box_v, _, box_faces = torus(8, 4)
+        box_v = box_v * 0.5 + [5, 0, 0]
+        box_tris = [[f[0], f[i], f[i + 1]] for f in box_faces for i in range(1, len(f) - 1)]
+        moved = rigid_motion([0.3, -0.2, 0.9], [0, 4, 1])
+        for binary in (False, True):
+            ext = ".glb" if binary else ".gltf"
+            a, b = self.path("a" + ext), self.path("b" + ext)
+            box_n = np.tile([0.0, 0.0, 1.0], (len(box_v), 1))
+            start, infos = mf.write_draco_gltf(a, encoder, [(self.v, tris, normals, 0), (box_v, box_tris, box_n, 0)], binary)
+            mf.write_draco_gltf(b, encoder, [(ROT.apply(self.v) + TRANS, tris, ROT.apply(normals), 0),
+                                             (apply(moved, box_v), box_tris, apply(moved, box_n) - moved[:3, 3], 0)], binary)
+            self.assertEqual([i["triangles"] for i in infos], [len(tris), len(box_tris)])
+            self.assert_ok(a, b, "-n", 4, "-o", self.path("f" + ext, "f%d.obj"))
+            n = infos[0]["points"]
+            for k, want in ((0, (self.v, box_v)), (3, (ROT.apply(self.v) + TRANS, apply(moved, box_v)))):
+                v, _, vn, faces = mf.read_obj(self.path("f" + ext, "f%d.obj" % k))
+                self.assert_same_triangles(v[:n], [f for f in faces if max(f) < n], want[0], tris, FLOAT_TOL)
+                self.assert_same_triangles(v[n:], [[i - n for i in f] for f in faces if min(f) >= n], want[1], box_tris,
+                                           FLOAT_TOL)
+            # the normals come through too (the torus' unit radial vectors)
+            v, _, vn, _ = mf.read_obj(self.path("f" + ext, "f0.obj"))
+            self.assertEqual(len(vn), len(v))
+            close(vn[:n], v[:n] / np.linalg.norm(v[:n], axis=1)[:, None], 1e-5)
+            # The animated glTF is START's document: its compressed bytes as
+            # they were, the extension still required; the animation moves
+            # each node onto END.
+            out = self.path("anim" + ext)
+            self.assert_ok(a, b, "-n", 5, "-o", out)
+            self.validate(out)
+            doc, buffers = mf.load_gltf(out)
+            _, start_buffers = mf.load_gltf(a)
+            self.assertEqual(doc["extensionsRequired"], ["KHR_draco_mesh_compression"])
+            self.assertEqual(doc["meshes"], start["meshes"])
+            self.assertEqual(buffers[0][:len(start_buffers[0])], start_buffers[0])
+            anim = doc["animations"][0]
+            last = {(c["target"]["node"], c["target"]["path"]):
+                    mf.accessor_of(doc, buffers, anim["samplers"][c["sampler"]]["output"])[-1] for c in anim["channels"]}
+            close(Rotation.from_quat(last[(0, "rotation")]).apply(self.v) + last[(0, "translation")],
+                  ROT.apply(self.v) + TRANS, 1e-5)
+            close(Rotation.from_quat(last[(1, "rotation")]).apply(box_v) + last[(1, "translation")],
+                  apply(moved, box_v), 1e-5)
+
+    def test_quantized_draco_is_read_within_its_step(self):
+        # 11 bits over the extent of a torus with one vertex pulled out (no
+        # symmetry): each coordinate within one step.
+        encoder = os.environ["DRACO_ENCODE"]
+        tris = self.draco_tris()
+        v0 = self.v.copy()
+        v0[5] *= 1.3
+        mf.write_draco_gltf(self.path("a.gltf"), encoder, [(v0, tris, None, 11)])
+        out, _ = self.assert_ok(self.path("a.gltf"), self.path("a.gltf"), "-n", 2, "-o", self.path("f", "f%d.obj"), "--json")
+        self.assertEqual(json.loads(out)["parts"][0]["vertices"], len(v0))
+        v, _, _, faces = mf.read_obj(self.path("f", "f1.obj"))
+        step = np.ptp(v0, axis=0).max() / (2 ** 11 - 1)
+        self.assert_same_triangles(v, faces, v0, tris, np.sqrt(3) * step)
+        # An uncompressed END of the same mesh is 3.0e-4 of the diagonal away
+        # in rms (the quantization): refused at the default tolerance, which
+        # the message says; paired by geometry and moved onto it at 1e-3.
+        mf.write_obj(self.path("end.obj"), ROT.apply(v0) + TRANS, tris)
+        self.assert_fails(1, self.path("a.gltf"), self.path("end.obj"), "--match", "geometry", "-n", 2,
+                          "-o", self.path("g", "f%d.obj"), says=["over the tolerance"])
+        out, _ = self.assert_ok(self.path("a.gltf"), self.path("end.obj"), "--match", "geometry", "--tolerance", "1e-3", "-n", 2,
+                                "-o", self.path("g", "f%d.obj"), "--json")
+        v, _, _, faces = mf.read_obj(self.path("g", "f1.obj"))
+        self.assert_same_triangles(v, faces, ROT.apply(v0) + TRANS, tris, 2 * step)
+
+    def test_draco_engine_reads_as_its_uncompressed_twin(self):
+        # Khronos' 2CylinderEngine from Debian's assimp-testmodels, Draco-
+        # compressed and as a GLB: the same 67 parts, each the same surface
+        # to within Draco's quantization.
+        base = "/usr/share/assimp/models/glTF2/"
+        packed, plain = base + "draco/2CylinderEngine.gltf", base + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"
+        if not (os.path.exists(packed) and os.path.exists(plain)):
+            self.skipTest("assimp-testmodels is not installed")
+        from scipy.spatial import cKDTree
+        parts, frames = [], []
+        for name, f in (("packed", packed), ("plain", plain)):
+            out, _ = self.assert_ok(f, f, "-n", 2, "-o", self.path(name, "f%d.obj"), "--json")
+            parts.append(json.loads(out)["parts"])
+            frames.append(mf.read_obj(self.path(name, "f0.obj"))[0])
+        self.assertEqual(len(parts[0]), 67)
+        self.assertEqual([p["name"] for p in parts[0]], [p["name"] for p in parts[1]])
+        diag = np.linalg.norm(np.ptp(frames[1], axis=0))
+        at = [np.cumsum([0] + [p["vertices"] for p in ps]) for ps in parts]
+        worst = 0.0
+        for i in range(67):
+            got = frames[0][at[0][i]:at[0][i + 1]]
+            want = frames[1][at[1][i]:at[1][i + 1]]
+            worst = max(worst, cKDTree(want).query(got)[0].max(), cKDTree(got).query(want)[0].max())
+        self.assertLess(worst, 1e-3 * diag)
+
+
 class report_and_usage(cli_case):
     def test_json_report(self):
         out, err = self.assert_ok(self.start, self.end, "-n", 7, "-o", self.path("j", "f%d.obj"), "--json")
@@ -820,6 +938,36 @@ class hostile(cli_case):
         doc["scenes"] = [{"nodes": list(range(30000))}]
         doc["scene"] = 0
         self.refused(self.write_doc("bomb.gltf", doc), "instance more than")
+
+    def test_broken_draco_primitives(self):
+        # Each defect of a compressed primitive refused by name: the Draco
+        # bytes cut short or zeroed, a bufferView or attribute id that is not
+        # there, a mode the extension does not compress, no bufferView; and a
+        # view past its buffer (which tinygltf refuses first).
+        import base64
+        doc, _ = mf.write_draco_gltf(self.path("ok.gltf"), os.environ["DRACO_ENCODE"], [(self.v, self.tris(), None, 0)])
+        uri = doc["buffers"][0]["uri"]
+        blob = base64.b64decode(uri.split(",", 1)[1])
+        def variant(name, change):
+            d = json.loads(json.dumps(doc))
+            change(d, d["meshes"][0]["primitives"][0], d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"])
+            return self.write_doc(name, d)
+        def cut(d, p, e): d["bufferViews"][0]["byteLength"] //= 2
+        def zeros(d, p, e): d["buffers"][0]["uri"] = uri.split(",", 1)[0] + "," + base64.b64encode(bytes(len(blob))).decode()
+        def view(d, p, e): e["bufferView"] = 7
+        def attribute(d, p, e): e["attributes"]["POSITION"] = 9
+        def lines(d, p, e): p["mode"] = 1
+        def no_view(d, p, e): del e["bufferView"]
+        def past(d, p, e): d["bufferViews"][0]["byteLength"] = len(blob) + 64
+        self.refused(variant("cut.gltf", cut), "mesh 0: its Draco data (bufferView 0) cannot be decoded")
+        self.refused(variant("zeros.gltf", zeros), "mesh 0: its Draco data (bufferView 0) cannot be decoded")
+        self.refused(variant("view.gltf", view), "(bufferView 7) is not a bufferView of the file")
+        self.refused(variant("attribute.gltf", attribute), "its Draco data has no attribute 9 (for POSITION)")
+        self.refused(variant("lines.gltf", lines), "compresses triangles and triangle strips only, not primitive mode 1")
+        self.refused(variant("no_view.gltf", no_view), "needs an integer 'bufferView'")
+        self.refused(variant("past.gltf", past))
+        # the intact file is read (so each refusal above is its defect's)
+        self.assert_ok(self.path("ok.gltf"), self.path("ok.gltf"), "-n", 2, "-o", self.path("ok", "f%d.obj"))
 
 
 def frame_rotations(paths, v):

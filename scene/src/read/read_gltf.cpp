@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "read/gltf_draco.hpp"
 #include "read/readers.hpp"
 
 namespace posetween::scene::readers {
@@ -146,8 +147,7 @@ constexpr int max_json_depth = 64;
 
 /// Refuses a glTF 1.0 document by name (tinygltf reads 2.0 only, and says
 /// "has no scene" or "asset object not found" of a 1.0 file).
-void refuse_gltf_1(const std::string& path, const char* begin, const char* end) {
-  const nlohmann::json doc = nlohmann::json::parse(begin, end, nullptr, false);
+void refuse_gltf_1(const std::string& path, const nlohmann::json& doc) {
   if (doc.is_discarded() || !doc.is_object()) return;
   // 1.0: asset.version "1.x", or its collections are objects keyed by id
   // (2.0's are arrays)
@@ -182,7 +182,17 @@ tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
   const auto [json_begin, json_end] = json_text(path, bytes, binary);
   if (json_depth(json_begin, json_end, max_json_depth) > max_json_depth)
     fail(path, "its JSON nests deeper than " + std::to_string(max_json_depth) + " levels");
-  refuse_gltf_1(path, json_begin, json_end);
+  nlohmann::json doc = nlohmann::json::parse(json_begin, json_end, nullptr, false);
+  refuse_gltf_1(path, doc);
+  // Compressed primitives: tinygltf is given the document without their
+  // indices (see gltf_draco.hpp); any other file exactly as it is.
+  std::string edited;
+  if (drop_draco_indices(doc)) {
+    edited = doc.dump();
+    if (binary) edited = glb_with_json(bytes, std::size_t(json_end - bytes.data()), edited);
+    if (edited.size() > std::numeric_limits<std::uint32_t>::max()) fail(path, "larger than 4 GiB, which glTF cannot address");
+  }
+  const std::string& input = edited.empty() ? bytes : edited;
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(load_image_nothing, nullptr);
@@ -196,9 +206,9 @@ tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
   std::string err, warn;
   std::string dir = std::filesystem::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                       unsigned(bytes.size()), dir)
-                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), dir);
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(input.data()),
+                                                       unsigned(input.size()), dir)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, input.data(), unsigned(input.size()), dir);
   if (!ok) {
     std::string why = err.empty() ? "tinygltf could not read it" : err;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
@@ -212,13 +222,14 @@ tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
 /// Appends the primitives of the default scene's mesh nodes to a scene.
 class scene_builder {
  public:
-  scene_builder(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
+  scene_builder(const std::string& path, const tinygltf::Model& model, std::uint64_t budget)
+      : path_(path), model_(model), budget_(budget), draco_(path, model) {}
 
   /// Walks the tree under each root without recursion (a chain of 100,000
   /// nodes is a valid file): every node at most once, so a cycle or a node
   /// with two parents is refused, not walked forever or exponentially.
   /// Counts the vertices it will create first, against `budget`.
-  void walk(const std::vector<int>& roots, std::uint64_t budget) {
+  void walk(const std::vector<int>& roots) {
     std::vector<bool> seen(model_.nodes.size(), false);
     struct item {
       int node, parent;
@@ -235,8 +246,8 @@ class scene_builder {
       order.push_back(at);
       const auto& node = model_.nodes[std::size_t(at.node)];
       vertices += vertices_of(node.mesh);
-      if (vertices > budget)
-        fail(path_, "its nodes instance more than " + std::to_string(budget) + " vertices, more than a file of its size can mean");
+      if (vertices > budget_)
+        fail(path_, "its nodes instance more than " + std::to_string(budget_) + " vertices, more than a file of its size can mean");
       for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) todo.push_back({*c, at.node});
     }
     out_.nodes.resize(model_.nodes.size());
@@ -268,53 +279,64 @@ class scene_builder {
     p.name = node.name.empty() ? m.name : node.name;
     p.node = index;
     const std::size_t v0 = out_.geometry.positions.size(), f0 = out_.geometry.face_sizes.size();
-    for (const auto& prim : m.primitives) add_primitive(prim, world);
+    for (const auto& prim : m.primitives) add_primitive(prim, node.mesh, world);
     for (std::size_t v = v0; v < out_.geometry.positions.size(); ++v) p.vertices.push_back(std::uint32_t(v));
     for (std::size_t f = f0; f < out_.geometry.face_sizes.size(); ++f) p.faces.push_back(std::uint32_t(f));
     if (!p.vertices.empty()) out_.parts.push_back(std::move(p));
   }
 
-  void add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& world) {
+  void add_primitive(const tinygltf::Primitive& prim, int mesh_index, const glm::dmat4& world) {
     // Every primitive mode: triangles, strips and fans become triangles;
     // points and lines (0 to 3: a scan, a wireframe) are vertices of the
     // part without faces, which moves as rigidly as the rest.
     if (prim.mode < -1 || prim.mode > TINYGLTF_MODE_TRIANGLE_FAN) { ++skipped_; return; }
-    const auto pos_it = prim.attributes.find("POSITION");
-    if (pos_it == prim.attributes.end()) { ++skipped_; return; }
+    if (prim.attributes.find("POSITION") == prim.attributes.end()) { ++skipped_; return; }
+    // A compressed primitive's attributes and triangles come from its Draco
+    // data; an attribute the extension does not map, from its accessor.
+    draco_geometry packed;
+    const bool draco = draco_decoder::compressed(prim);
+    if (draco) packed = draco_.geometry(prim, mesh_index, budget_);
+    const auto attribute = [&](const char* name, int width, const std::vector<double>& decoded, std::vector<double>& out) {
+      if (!decoded.empty()) { out = decoded; return true; }
+      const auto it = prim.attributes.find(name);
+      if (it == prim.attributes.end()) return false;
+      out = read_accessor(model_, it->second, width, path_, name);
+      return true;
+    };
     mesh& out = out_.geometry;
-    const std::vector<double> p = read_accessor(model_, pos_it->second, 3, path_, "POSITION");
+    std::vector<double> p, n, t;
+    attribute("POSITION", 3, packed.positions, p);
     const std::size_t base = out.positions.size(), count = p.size() / 3;
+    if (count > budget_ - std::min<std::uint64_t>(budget_, base))
+      fail(path_, "its primitives hold more than " + std::to_string(budget_) + " vertices, more than a file of its size can mean");
     for (std::size_t i = 0; i < count; ++i) {
       const glm::dvec4 w = world * glm::dvec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0);
       out.positions.emplace_back(w.x, w.y, w.z);
     }
-    add_normals(prim, glm::inverseTranspose(glm::dmat3(world)), base, count);
-    add_texcoords(prim, base, count);
-    const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    if (mode >= TINYGLTF_MODE_TRIANGLES) add_triangles(prim, mode, base, count, glm::determinant(glm::dmat3(world)) < 0);
-    else if (prim.indices >= 0) (void)indices_of(prim, count);  // checked all the same
-  }
-
-  void add_normals(const tinygltf::Primitive& prim, const glm::dmat3& nmat, std::size_t base, std::size_t count) {
-    const auto it = prim.attributes.find("NORMAL");
-    if (it == prim.attributes.end() || !all_normals_) {
-      all_normals_ = false;
+    if (all_normals_ && attribute("NORMAL", 3, packed.normals, n)) add_normals(n, glm::inverseTranspose(glm::dmat3(world)), base, count);
+    else all_normals_ = false;
+    if (all_texcoords_ && attribute("TEXCOORD_0", 2, packed.texcoords, t)) add_texcoords(t, base, count);
+    else all_texcoords_ = false;
+    const bool flip = glm::determinant(glm::dmat3(world)) < 0;
+    if (draco) {
+      for (const std::uint32_t i : packed.triangles)
+        if (i >= count) fail(path_, "a Draco triangle points past the end of its primitive's POSITION values");
+      add_triangles(packed.triangles, TINYGLTF_MODE_TRIANGLES, base, flip);
       return;
     }
-    const std::vector<double> n = read_accessor(model_, it->second, 3, path_, "NORMAL");
+    const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    const std::vector<std::uint32_t> idx = indices_of(prim, count);  // checked for points and lines too
+    if (mode >= TINYGLTF_MODE_TRIANGLES) add_triangles(idx, mode, base, flip);
+  }
+
+  void add_normals(const std::vector<double>& n, const glm::dmat3& nmat, std::size_t base, std::size_t count) {
     if (n.size() != count * 3) fail(path_, "NORMAL and POSITION counts differ");
     auto& normals = out_.geometry.normals;
     normals.resize(base);
     for (std::size_t i = 0; i < count; ++i) normals.push_back(nmat * vec3d(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
   }
 
-  void add_texcoords(const tinygltf::Primitive& prim, std::size_t base, std::size_t count) {
-    const auto it = prim.attributes.find("TEXCOORD_0");
-    if (it == prim.attributes.end() || !all_texcoords_) {
-      all_texcoords_ = false;
-      return;
-    }
-    const std::vector<double> t = read_accessor(model_, it->second, 2, path_, "TEXCOORD_0");
+  void add_texcoords(const std::vector<double>& t, std::size_t base, std::size_t count) {
     if (t.size() / 2 != count) fail(path_, "TEXCOORD_0 and POSITION counts differ");
     auto& uv = out_.geometry.texcoords;
     uv.resize(base);
@@ -342,8 +364,7 @@ class scene_builder {
   /// Triangles (mode 4), a strip (5: triangle i is i, i+1, i+2, every other
   /// one turned to keep the winding) or a fan (6: 0, i+1, i+2); degenerate
   /// triangles of strips (a repeated index, used to join strips) are dropped.
-  void add_triangles(const tinygltf::Primitive& prim, int mode, std::size_t base, std::size_t count, bool flip) {
-    const std::vector<std::uint32_t> idx = indices_of(prim, count);
+  void add_triangles(const std::vector<std::uint32_t>& idx, int mode, std::size_t base, bool flip) {
     if (mode == TINYGLTF_MODE_TRIANGLES && idx.size() % 3)
       fail(path_, "a triangle primitive's index count is not a multiple of 3");
     mesh& out = out_.geometry;
@@ -382,12 +403,16 @@ class scene_builder {
       const auto& a = model_.accessors[std::size_t(it->second)];
       if (a.bufferView >= 0 && std::size_t(a.bufferView) < model_.bufferViews.size())
         n += std::min<std::uint64_t>(a.count, model_.bufferViews[std::size_t(a.bufferView)].byteLength / 3);
+      else if (draco_decoder::compressed(prim))
+        n += a.count;  // what the compressed data claims (add_primitive checks what it holds)
     }
     return n;
   }
 
   const std::string& path_;
   const tinygltf::Model& model_;
+  const std::uint64_t budget_;
+  draco_decoder draco_;
   scene_data out_;
   bool all_normals_ = true, all_texcoords_ = true;
   std::size_t skipped_ = 0;
@@ -399,13 +424,13 @@ scene_data read_gltf(const std::string& path, std::uint64_t size) {
   const tinygltf::Model model = load_model(path, size);
   const int scene_index =
       model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
-  scene_builder b(path, model);
   // Instancing repeats a mesh's vertices per node: at most what 64 times the
   // file's bytes would hold as doubles, plus a million, and never past the
   // 32-bit vertex indices.
   const std::uint64_t budget = std::min<std::uint64_t>(std::numeric_limits<std::uint32_t>::max(),
                                                        64 * size / 24 + 1000000);
-  b.walk(model.scenes[std::size_t(scene_index)].nodes, budget);
+  scene_builder b(path, model, budget);
+  b.walk(model.scenes[std::size_t(scene_index)].nodes);
   return b.finish();
 }
 
