@@ -98,6 +98,13 @@ with tempfile.TemporaryDirectory() as tmp:
         b"ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org, source file: 'x.blend'\n"
         b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
         b"property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    # UTF-16 OBJ (both byte orders, a non-ASCII name), OFF face colours and
+    # counts on the keyword line.
+    text = "o W\u00fcrfel\nv 1 2 3\nv 4 5 6\nv 7 8 9\nf 1 2 3\n"
+    put("read_obj", "utf16be.obj", text.encode("utf-16-be").join([b"\xfe\xff", b""]))
+    put("read_obj", "utf16le.obj", text.encode("utf-16-le").join([b"\xff\xfe", b""]))
+    put("read_off", "face_colours.off", b"COFF 4 2 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n1 1 1 1 1 1 1\n"
+                                        b"3 0 1 2 .7 0 0\n3 1 3 2 255 0 0\n")
     import json
     for name, modes in (("strip_fan.gltf", (5, 6)), ("points_lines.gltf", (0, 1))):
         meshfiles.write_gltf_scene(tmp / name, [{"name": "a", "mesh": 0}, {"name": "b", "mesh": 1}], [0, 1],

@@ -21,7 +21,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(posetween_scene STATIC
-  src/common/formats.cpp src/common/console.cpp
+  src/common/formats.cpp src/common/console.cpp src/common/text_encoding.cpp
   src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
   src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp src/read/gltf_draco.cpp
   src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp

@@ -1508,6 +1508,30 @@ class scenes(cli_case):
         out, _ = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", 3, "-o", self.path("y", "f%d.stl"), "--json")
         self.assertTrue(any("'p' (point) element" in w for w in json.loads(out)["warnings"]))
 
+    def test_utf16_obj_start_gives_utf8_obj_frames(self):
+        """A UTF-16 OBJ START (as assimp's box_UTF16BE.obj; Windows tools
+        write them) with two named objects: read, and its OBJ frames copy
+        its lines as UTF-8, non-ASCII names included."""
+        v, f = mf.box()
+        move = rigid_motion([0, 0.5, 1.0], [1, 2, 3])
+        def write(path, p, encoding):
+            text = ""
+            for o, name in enumerate(("W\u00fcrfel", "\u7bb1")):
+                text += "o %s\n" % name
+                text += "".join("v %.17g %.17g %.17g\n" % tuple(x + [3 * o, 0, 0]) for x in p)
+                text += "".join("f %s\n" % " ".join(str(24 * o + t + 1) for t in tri) for tri in f)
+            with open(path, "wb") as out:
+                out.write(text.encode(encoding))  # "utf-16" writes a byte-order mark
+        write(self.path("s.obj"), v, "utf-16")
+        write(self.path("e.obj"), apply(move, v), "utf-16")
+        out, _ = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", 3, "-o", self.path("o", "f%d.obj"), "--json")
+        self.assertEqual([p["name"] for p in json.loads(out)["parts"]], ["W\u00fcrfel", "\u7bb1"])
+        text = open(self.path("o", "f2.obj"), encoding="utf-8").read()
+        self.assertIn("o W\u00fcrfel\n", text)
+        self.assertIn("o \u7bb1\n", text)
+        got = mf.read_obj(self.path("o", "f2.obj"))[0]
+        close(got, np.vstack([apply(move, v), apply(move, v) + [3, 0, 0]]), 2e-6)  # END as written
+
     def test_components_split_single_mesh_formats(self):
         v, f = mf.box()
         a = rigid_motion([0, 1.0, 0], [0, 0, 3])

@@ -269,6 +269,50 @@ TEST_CASE("read_scene: OFF comments anywhere, the keyword's prefixes", "[stages]
   CHECK_THAT(error_of(d.file("bin.off", "OFF BINARY\n")), Catch::Contains("binary OFF is not supported"));
 }
 
+TEST_CASE("read_scene: OFF face colours, as floats or integers, do not cost the later faces", "[stages][read]") {
+  // CGAL's quint_tris.off and mesh_with_colors.off write "3 0 1 10 .7 0 0";
+  // OpenMesh read such a colour as the next face's numbers (1 face of 4).
+  temp_dir d;
+  const char* faces = "3 0 1 2 .7 0 0\n4 0 1 3 2   0.9 0 0 1 # red\n3 1 3 2 255 0 0\n3 0 2 3\n";
+  for (const char* header : {"OFF\n4 4 0\n", "COFF 4 4 0\n"}) {
+    const std::string colour = std::string(header).rfind("COFF", 0) == 0 ? " 0.5 0.5 0.5 1" : "";
+    const std::string vertices = "0 0 0" + colour + "\n1 0 0" + colour + "\n0 1 0" + colour + "\n1 1 0.5" + colour + "\n";
+    const scene_data s = read_scene(d.file("colours.off", std::string(header) + vertices + faces));
+    CHECK(s.geometry.face_sizes == std::vector<std::uint32_t>{3, 4, 3, 3});
+    CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3, 2, 1, 3, 2, 0, 2, 3});
+    CHECK(s.geometry.positions[3] == vec3d(1, 1, 0.5));
+  }
+  // a face line that is short of its indices is still refused
+  CHECK_THAT(error_of(d.file("short.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 .7 0 0\n3 0 1\n")),
+             Catch::Contains("short.off: line 7: a face of 3 corners lists 2 vertex indices"));
+}
+
+TEST_CASE("read_scene: OBJ in UTF-16 (either byte order) or with a UTF-8 mark", "[stages][read]") {
+  // assimp's box_UTF16BE.obj; "o W\u00fcrfel" comes out as UTF-8, and a
+  // character past U+FFFF (a surrogate pair) too.
+  temp_dir d;
+  const std::u16string text = u"o W\u00fcrfel \U0001F4E6\nv 1 2 3\nv +4 5 6\nv 7 8 9.5\nf 1 2 3\n";
+  for (const bool big : {true, false}) {
+    std::string bytes = big ? "\xFE\xFF" : "\xFF\xFE";
+    for (const char16_t c : text) {
+      const char hi = char(c >> 8), lo = char(c & 0xFF);
+      bytes += big ? std::string{hi, lo} : std::string{lo, hi};
+    }
+    const scene_data s = read_scene(d.file(big ? "be.obj" : "le.obj", bytes));
+    REQUIRE(s.geometry.positions.size() == 3);
+    CHECK(s.geometry.positions[1] == vec3d(4, 5, 6));
+    CHECK(s.geometry.positions[2] == vec3d(7, 8, 9.5));
+    CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2});
+    REQUIRE(s.parts.size() == 1);
+    CHECK(s.parts[0].name == "W\xC3\xBCrfel \xF0\x9F\x93\xA6");
+    CHECK_THAT(error_of(d.file("odd.obj", bytes + "x")), Catch::Contains("odd.obj: UTF-16 text"));
+  }
+  // a UTF-8 mark before the first vertex no longer hides it
+  const scene_data u8 = read_scene(d.file("bom.obj", "\xEF\xBB\xBFv 1 2 3\nv 4 5 6\nv 7 8 9\nf 1 2 3\n"));
+  CHECK(u8.geometry.positions.size() == 3);
+  CHECK(u8.geometry.positions[0] == vec3d(1, 2, 3));
+}
+
 TEST_CASE("read_scene: glTF 1.0 is refused by name", "[stages][read]") {
   temp_dir d;
   CHECK_THAT(error_of(d.file("v1.gltf", R"({"asset":{"version":"1.0"},"scene":"s","scenes":{"s":{"nodes":[]}}})")),

@@ -15,6 +15,7 @@
 #include <limits>
 #include <string_view>
 
+#include "common/text_encoding.hpp"
 #include "read/double_coordinates.hpp"
 #include "read/readers.hpp"
 
@@ -232,7 +233,7 @@ class obj_parser {
 scene_data read_obj(const std::string& path, std::uint64_t size) {
   obj_parser parser(path);
   {  // the file's bytes go before the mesh is assembled: the peak is one of them, not both
-    const std::string bytes = read_bytes(path, size);
+    const std::string bytes = as_utf8(path, read_bytes(path, size));
     const char* p = bytes.data();
     const char* end = p + bytes.size();
     std::size_t line = 1;

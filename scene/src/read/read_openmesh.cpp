@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,7 +44,81 @@ promises check_before_reading(const std::string& path, mesh_format format, std::
   return p;
 }
 
-void load(const std::string& path, mesh_format format, om_mesh& m, OpenMesh::IO::Options& opt) {
+/// An ASCII OFF file's text as OpenMesh's reader can take it:
+/// - without comments and blank lines: comments may stand anywhere a line
+///   may (CGAL writes them before the keyword and between the vertices and
+///   the faces, and after values on a line); OpenMesh's reader takes none,
+///   and wants the keyword first;
+/// - the counts on a line of their own when the keyword's line has them
+///   ("OFF 8 6 0");
+/// - face lines without what follows their indices (a face colour, written
+///   as floats by CGAL's demos, "3 0 1 7 0.9 0 0"): OpenMesh reads a colour
+///   only where its header promises one, and else takes the colour's
+///   numbers for the next face's, so that every later face is lost; and a
+///   face line short of its indices refused (OpenMesh would complete it
+///   from the face before). Done
+///   only when the file has a line per vertex and per face, as the header
+///   counts them (OFF is free-form; a file laid out otherwise is passed on
+///   as it is).
+std::string off_for_openmesh(const std::string& path, const std::string& text, const declared_counts& counts) {
+  std::vector<std::pair<std::size_t, std::size_t>> lines;  // [begin, end) of each line kept
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t eol = std::min(text.find('\n', i), text.size());
+    const std::size_t hash = std::min(text.find('#', i), eol);
+    const std::size_t first = text.find_first_not_of(" \t\r", i);
+    if (first < hash) lines.emplace_back(i, hash);
+    i = eol + 1;
+  }
+  const auto tokens = [&](std::size_t line) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (std::size_t at = lines[line].first; at < lines[line].second;) {
+      const std::size_t b = text.find_first_not_of(" \t\r", at);
+      if (b >= lines[line].second) break;
+      const std::size_t e = std::min(text.find_first_of(" \t\r", b), lines[line].second);
+      out.emplace_back(b, e);
+      at = e;
+    }
+    return out;
+  };
+  // The keyword's line holds the counts too, or the next line does.
+  std::size_t faces_from = 0, nv = 0, nf = 0;
+  if (!lines.empty() && counts.vertices && counts.faces && *counts.vertices < text.size() && *counts.faces < text.size()) {
+    nv = std::size_t(*counts.vertices);
+    nf = std::size_t(*counts.faces);
+    faces_from = (tokens(0).size() > 1 ? 1 : 2) + nv;
+  }
+  const bool one_per_line = faces_from > 0 && lines.size() >= faces_from + nf && lines.size() <= faces_from + nf + 1;
+  std::string clean;
+  clean.reserve(text.size());
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    std::size_t end = lines[l].second;
+    if (one_per_line && l >= faces_from && l < faces_from + nf) {
+      const auto t = tokens(l);
+      std::uint64_t k = 0;
+      const auto r = t.empty() ? std::from_chars_result{nullptr, std::errc::invalid_argument}
+                               : std::from_chars(text.data() + t[0].first, text.data() + t[0].second, k);
+      const bool count = r.ec == std::errc() && r.ptr == text.data() + t[0].second;
+      if (count && k < t.size() - 1) end = t[k].second;
+      if (count && k >= t.size())  // OpenMesh would take the missing ones from the face before
+        fail(path, "line " + std::to_string(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(lines[l].first), '\n')) +
+                       ": a face of " + std::to_string(k) + " corners lists " + std::to_string(t.size() - 1) +
+                       " vertex indices");
+    }
+    if (l == 0 && faces_from == nv + 1) {  // "OFF 8 6 0": OpenMesh wants the counts on a line of their own
+      const auto t = tokens(0);
+      clean.append(text, t[0].first, t[0].second - t[0].first);
+      clean += '\n';
+      clean.append(text, t[1].first, end - t[1].first);
+    } else {
+      clean.append(text, lines[l].first, end - lines[l].first);
+    }
+    clean += '\n';
+  }
+  return clean;
+}
+
+void load(const std::string& path, mesh_format format, const declared_counts& counts, om_mesh& m,
+          OpenMesh::IO::Options& opt) {
   m.request_vertex_status();
   m.request_vertex_normals();
   m.request_vertex_texcoords2D();
@@ -52,32 +127,16 @@ void load(const std::string& path, mesh_format format, om_mesh& m, OpenMesh::IO:
   opt += OpenMesh::IO::Options::VertexTexCoord;
   opt += OpenMesh::IO::Options::FaceTexCoord;
   bool ok = false;
-  std::string text;
   if (format == mesh_format::off) {
-    std::ifstream file(path, std::ios::binary);
-    text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-  }
-  if (text.find('#') != std::string::npos) {
-    // Comments may stand anywhere a line may (CGAL writes them before the
-    // keyword and between the vertices and the faces); OpenMesh's reader
-    // takes none, so it reads the file without them.
-    std::string clean;
-    clean.reserve(text.size());
-    for (std::size_t i = 0; i < text.size();) {
-      const std::size_t eol = std::min(text.find('\n', i), text.size());
-      const std::size_t hash = std::min(text.find('#', i), eol);
-      const std::size_t first = text.find_first_not_of(" \t\r", i);
-      if (first < hash) {  // lines left blank go too: OpenMesh wants the keyword first
-        clean.append(text, i, hash - i);
-        clean += '\n';
-      }
-      i = eol + 1;
+    std::string text;
+    {
+      std::ifstream file(path, std::ios::binary);
+      text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     }
+    std::istringstream in(off_for_openmesh(path, text, counts));
     std::string().swap(text);
-    std::istringstream in(clean);
     ok = OpenMesh::IO::read_mesh(m, in, ".off", opt);
   } else {
-    std::string().swap(text);
     ok = OpenMesh::IO::read_mesh(m, path, opt);
   }
   if (!ok) fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
@@ -212,7 +271,7 @@ scene_data read_openmesh(const std::string& path, mesh_format format, std::uint6
   promises promised = check_before_reading(path, format, size);
   om_mesh m;
   OpenMesh::IO::Options opt;
-  load(path, format, m, opt);
+  load(path, format, promised.counts, m, opt);
   const vertex_map vm = map_duplicates(path, m);
   scene_data out;
   out.geometry = copy_vertices(m, vm, opt);
