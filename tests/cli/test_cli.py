@@ -1216,6 +1216,32 @@ class scenes(cli_case):
         self.assert_fails(1, self.path("s.gltf"), self.path("e.gltf"), "-n", n, "-o", self.path("g", "f%d.obj"),
                           "--match-parts", "order", says=["part '", "is not a rigid motion"])
 
+    def test_nearest_pairs_each_of_several_poses(self):
+        # START and two poses, each reordered its own way: the poses are
+        # paired at once (a thread each), and each part lands on both keys.
+        # A pose with a part out of shape is refused, naming that pose.
+        boxes = self.boxes(5)
+        for b in range(5):
+            boxes[b] = boxes[b][:3] + (rigid_motion([0.1 * b, 0, 0.2], [0.3, 0.2 * b, 0]),)
+        second = [(v, f, move @ start, rigid_motion([0, 0.05 * b, -0.1], [0.1, 0, 0.2 * b])) for b, (v, f, start, move)
+                  in enumerate(boxes)]
+        self.write_boxes_gltf(self.path("s.gltf"), boxes, False, names=False)
+        self.write_boxes_gltf(self.path("p1.gltf"), boxes, True, order=[4, 2, 0, 3, 1], names=False)
+        self.write_boxes_gltf(self.path("p2.gltf"), second, True, order=[1, 3, 4, 0, 2], names=False)
+        n = 5
+        self.assert_ok(self.path("s.gltf"), self.path("p1.gltf"), self.path("p2.gltf"), "-n", n,
+                       "-o", self.path("f", "f%d.obj"), "--match-parts", "nearest")
+        offsets = np.cumsum([0] + [len(b[0]) for b in boxes])
+        for k, pose in ((0, lambda b: boxes[b][2]), (2, lambda b: second[b][2]), (4, lambda b: second[b][3] @ second[b][2])):
+            v = mf.read_obj(self.path("f", "f%d.obj" % k))[0]
+            for b in range(5):
+                close(v[offsets[b]:offsets[b + 1]], apply(pose(b), boxes[b][0]), 1e-5, "box %d key frame %d" % (b, k))
+        bent = list(second)
+        bent[3] = (bent[3][0] * [1, 1.5, 1], bent[3][1], bent[3][2], bent[3][3])
+        self.write_boxes_gltf(self.path("p2b.gltf"), bent, True, order=[1, 3, 4, 0, 2], names=False)
+        self.assert_fails(1, self.path("s.gltf"), self.path("p1.gltf"), self.path("p2b.gltf"), "-n", n,
+                          "-o", self.path("g", "f%d.obj"), "--match-parts", "nearest", says=[self.path("p2b.gltf")])
+
     def test_animated_glb_keeps_the_scene(self):
         boxes = self.boxes()
         for binary in (False, True):

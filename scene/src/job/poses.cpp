@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <future>
+#include <optional>
 
 #include <posetween/fit.hpp>
 #include <posetween/scene/options.hpp>
@@ -111,19 +112,33 @@ matched_pose match_scene_pose(const job& j, vertex_matching match, const scene_p
   }
 }
 
-/// Pose i (> 0) of a scene of parts, its parts paired with START's.
-matched_pose match_parts_of(const job& j, poses& out, scene_data&& pose, std::size_t i, const teller& say,
-                            std::string& used) {
-  const std::vector<part> parts = parts_of(pose, j.parts, std::filesystem::path(j.inputs[i]).stem().string());
+/// Pose i (> 0) of a scene of parts: its parts, and each one's partner
+/// among START's.
+struct paired_pose {
+  std::vector<part> parts;
+  std::vector<std::size_t> pairs;
+  std::string used;
+};
+
+paired_pose pair_pose(const job& j, const poses& out, const scene_data& pose, std::size_t i) {
+  paired_pose p;
+  p.parts = parts_of(pose, j.parts, std::filesystem::path(j.inputs[i]).stem().string());
   const double tolerance = j.tolerance * bbox_diagonal(out.start.geometry.positions);
-  const scene_parts a{out.start, out.parts, j.inputs[0]}, b{pose, parts, j.inputs[i]};
-  const bool nearest = j.match_parts == part_matching::nearest;
-  if (j.match == vertex_matching::geometry && nearest)
+  const scene_parts a{out.start, out.parts, j.inputs[0]}, b{pose, p.parts, j.inputs[i]};
+  if (j.match == vertex_matching::geometry && j.match_parts == part_matching::nearest)
     throw usage_error("--match-parts nearest pairs parts by their vertices in order; with --match geometry, "
                       "pair them by name or order");
-  const std::vector<std::size_t> pairs = pair_parts(a, b, j.match_parts, tolerance, used);
+  p.pairs = pair_parts(a, b, j.match_parts, tolerance, p.used);
+  return p;
+}
+
+/// Pose i (> 0) of a scene of parts, its parts paired with START's.
+matched_pose match_parts_of(const job& j, poses& out, scene_data&& pose, std::size_t i, const teller& say,
+                            paired_pose&& paired) {
+  const scene_parts a{out.start, out.parts, j.inputs[0]}, b{pose, paired.parts, j.inputs[i]};
   // nearest has paired the parts by their vertices in order: by index.
-  return match_scene_pose(j, nearest ? vertex_matching::index : j.match, a, b, pairs, say);
+  const bool nearest = j.match_parts == part_matching::nearest;
+  return match_scene_pose(j, nearest ? vertex_matching::index : j.match, a, b, paired.pairs, say);
 }
 
 }  // namespace
@@ -136,8 +151,18 @@ poses read_poses(const job& j, const teller& say) {
 poses match_poses(const job& j, const teller& say, const std::function<scene_data(std::size_t)>& next) {
   poses out;
   std::string used;
+  // --match-parts nearest: each pose's pairing is an assignment problem of
+  // its own (seconds at thousands of parts), so with two poses or more after
+  // START they are solved at once, a thread each, and used in order.
+  std::vector<scene_data> ahead;
+  std::vector<std::future<paired_pose>> pairing;
   for (std::size_t i = 0; i < j.inputs.size(); ++i) {
-    scene_data pose = next(i);
+    scene_data pose = i > 0 && i <= ahead.size() ? scene_data{} : next(i);
+    std::optional<paired_pose> paired;
+    if (i > 0 && i <= ahead.size()) {
+      paired = pairing[i - 1].get();  // before the pose moves: its thread reads it
+      pose = std::move(ahead[i - 1]);
+    }
     for (const auto& w : pose.warnings) say.warn(j.inputs[i] + ": " + w);
     if (i > 0) out.nodes.push_back(pose.nodes);
     if (i == 0) {
@@ -147,10 +172,18 @@ poses match_poses(const job& j, const teller& say, const std::function<scene_dat
       // two index lists as long as the mesh: 120 MB at 10M vertices).
       std::vector<part>().swap(out.start.parts);
       out.keys.push_back(match_start(out.start, j.inputs[0]));
+      const bool parts = out.parts.size() > 1 || j.parts == parts_mode::components;
+      if (parts && j.match_parts == part_matching::nearest && j.inputs.size() > 2) {
+        for (std::size_t k = 1; k < j.inputs.size(); ++k) ahead.push_back(next(k));
+        for (std::size_t k = 1; k < j.inputs.size(); ++k)
+          pairing.push_back(std::async(std::launch::async, [&j, &out, &ahead, k] { return pair_pose(j, out, ahead[k - 1], k); }));
+      }
     } else if (out.parts.size() == 1 && j.parts != parts_mode::components) {
       out.keys.push_back(match_pose(j, out.start, std::move(pose), j.inputs[i], say));
     } else {
-      out.keys.push_back(match_parts_of(j, out, std::move(pose), i, say, used));
+      if (!paired) paired = pair_pose(j, out, pose, i);
+      if (!paired->used.empty()) used = paired->used;
+      out.keys.push_back(match_parts_of(j, out, std::move(pose), i, say, std::move(*paired)));
     }
   }
   if (out.parts.size() > 1)

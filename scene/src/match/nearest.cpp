@@ -31,6 +31,17 @@ struct cluster {
   std::vector<std::pair<std::size_t, bool>> partners;
 };
 
+/// The travel between two centroids: the plain square root where the sum of
+/// squares neither overflows nor underflows (three divisions fewer than
+/// detail::norm, which the tree's queries spent a third of their time in),
+/// detail::norm's scaled one otherwise. Both cheapest() and row() cost a
+/// pair with it, so the solver sees one cost per pair.
+double travel(const vec3d& a, const vec3d& b) {
+  const vec3d d = a - b;
+  const double s = d.x * d.x + d.y * d.y + d.z * d.z;
+  return s > 1e-290 && s < 1e290 ? std::sqrt(s) : posetween::detail::norm(d);
+}
+
 body make_body(const mesh& m, const part& p) {
   body b;
   b.points.reserve(p.vertices.size());
@@ -65,7 +76,8 @@ class column_tree {
     nodes_.reserve(4 * items_.size() / leaf_size + 2);
     nodes_.emplace_back();
     make(0, 0, items_.size(), none, points, leaf_of);
-    for (const std::uint32_t j : items_) tree_of[j] = tree;
+    at_.clear();
+    for (const std::uint32_t j : items_) tree_of[j] = tree, at_.push_back(points[j]);
   }
 
   /// Adds this tree's columns of least key to `best` (a max-heap holding
@@ -140,7 +152,7 @@ class column_tree {
     if (x.left == none) {
       for (std::size_t e = x.begin; e < x.end; ++e) {
         const std::uint32_t j = items_[e];
-        const double cost = posetween::detail::norm(points[j] - a);
+        const double cost = travel(at_[e], a);
         const double key = cost - v[j];
         if (best.size() < limit) {
           best.push_back({key, {j, cost}});
@@ -163,6 +175,7 @@ class column_tree {
   }
 
   std::vector<std::uint32_t> items_;
+  std::vector<vec3d> at_;  // points[items_[e]], in the leaves' order (no indirection in the queries)
   std::vector<node> nodes_;
 };
 
@@ -259,7 +272,7 @@ class shapes final : public assignment_costs {
     for (const auto& [c, all] : clusters_[a.cluster].partners)
       for (const std::uint32_t j : clusters_[c].columns)
         if (all || allowed(i, n_ + j))
-          out.push_back({j, posetween::detail::norm(bodies_[n_ + j].centre - a.centre)});
+          out.push_back({j, travel(bodies_[n_ + j].centre, a.centre)});
   }
 
  private:
