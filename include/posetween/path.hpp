@@ -156,13 +156,14 @@ template <class T> class pose_path {
   friend pose_path<U> make_path(const std::vector<rigid<U>>&, const std::vector<U>&, const path_options<U>&);
 
   /// Where t falls: segment i, fraction u of its time, eased fraction e and
-  /// the warp's derivatives in the path's time.
+  /// (with `rates`) the warp's derivatives in the path's time: each is a
+  /// solve of the ease's cubic, which at() does not need.
   struct place {
     std::size_t i;
     W u, e, de, dde;
     bool inside;  // strictly between the first and the last key time
   };
-  place locate(W t) const;
+  place locate(W t, bool rates) const;
   rigid<T> linear_at(const place& p) const;
   vec3<T> derivative(W t, int order, bool of_pivot) const;
 
@@ -284,7 +285,7 @@ pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& 
   return path;
 }
 
-template <class T> typename pose_path<T>::place pose_path<T>::locate(W t) const {
+template <class T> typename pose_path<T>::place pose_path<T>::locate(W t, bool rates) const {
   place p{};
   const std::size_t last = times_.size() - 1;
   if (!(t > times_[0])) {
@@ -298,7 +299,9 @@ template <class T> typename pose_path<T>::place pose_path<T>::locate(W t) const 
   }
   const auto& e = options_.ease;
   p.e = e.is_linear() ? p.u : W(e(T(p.u)));
-  if (p.inside) {
+  if (!rates) {
+    p.de = p.dde = W(0);
+  } else if (p.inside) {
     p.de = W(e.derivative(T(p.u)));
     p.dde = W(e.second_derivative(T(p.u)));
   } else if (t == times_[0] || t == times_[last]) {
@@ -331,7 +334,7 @@ template <class T> rigid<T> pose_path<T>::linear_at(const place& p) const {
 
 template <class T> rigid<T> pose_path<T>::at(detail::scalar_of<T> t) const {
   POSETWEEN_ASSERT(status_ == path_status::ok, "pose_path::at: the path was not built");
-  const place p = locate(W(t));
+  const place p = locate(W(t), false);
   if (options_.kind == path_kind::linear) return linear_at(p);
   if (p.e == W(0)) return keys_[p.i];
   if (p.e == W(1)) return keys_[p.i + 1];
@@ -344,7 +347,7 @@ template <class T> rigid<T> pose_path<T>::at(detail::scalar_of<T> t) const {
 
 template <class T> vec3<T> pose_path<T>::derivative(W t, int order, bool of_pivot) const {
   POSETWEEN_ASSERT(status_ == path_status::ok, "pose_path: the path was not built");
-  const place p = locate(t);
+  const place p = locate(t, true);
   if (p.de == W(0) && p.dde == W(0)) return vec3<T>(T(0));  // outside the keys' times: at rest
   const W h = times_[p.i + 1] - times_[p.i];
   const W d1 = p.de / h, d2 = p.dde / (h * h);  // de/dt and d2e/dt2 (e in segment fractions)

@@ -110,8 +110,9 @@ struct appender {
     while (data.size() % 4) data.push_back('\0');
     const std::size_t offset = data.size();
     data.append(static_cast<const char*>(bytes), n);
-    doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", offset}, {"byteLength", n}});
-    return int(doc["bufferViews"].size()) - 1;
+    json& views = doc["bufferViews"];
+    views.push_back({{"buffer", buffer}, {"byteOffset", offset}, {"byteLength", n}});
+    return int(views.size()) - 1;
   }
   int accessor(const std::vector<float>& v, const char* type, std::size_t width, bool bounds) {
     json a = {{"bufferView", view(v.data(), v.size() * sizeof(float))},
@@ -129,8 +130,9 @@ struct appender {
       a["min"] = lo;
       a["max"] = hi;
     }
-    doc["accessors"].push_back(a);
-    return int(doc["accessors"].size()) - 1;
+    json& accessors = doc["accessors"];
+    accessors.push_back(std::move(a));
+    return int(accessors.size()) - 1;
   }
 };
 
@@ -361,7 +363,7 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
     }
   }
   // First: Blender plays only the first animation of a file.
-  doc["animations"].insert(doc["animations"].begin(), anim);
+  doc["animations"].insert(doc["animations"].begin(), std::move(anim));
   while (data.size() % 4) data.push_back('\0');
   doc["buffers"][std::size_t(buffer)]["byteLength"] = data.size();
   if (!binary) doc["buffers"][std::size_t(buffer)]["uri"] = "data:application/octet-stream;base64," + base64(data);

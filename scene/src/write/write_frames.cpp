@@ -49,21 +49,49 @@ animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t 
   return a;
 }
 
-/// START's glTF document, its mesh nodes moved with their bodies.
+/// fn(i) for i in [0, count), on `workers` threads (each a contiguous
+/// share); the first exception rethrown once all have stopped.
+template <class F> void for_each_index(std::size_t count, unsigned workers, F&& fn) {
+  workers = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(workers, count / 64)));  // not for a handful
+  if (workers == 1) {
+    for (std::size_t i = 0; i < count; ++i) fn(i);
+    return;
+  }
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(workers);
+  for (unsigned w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t i = count * w / workers; i < count * (w + 1) / workers; ++i) fn(i);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+/// START's glTF document, its mesh nodes moved with their bodies (the
+/// tracks made on every core: 740,000 poses for 4,096 parts in 180 frames).
 void write_scene_animation(const motion_plan& plan, const scene_data& start, const std::string& start_path,
                            const output_spec& spec, output_set& outputs, const write_events& events) {
   scene_motion motion;
   motion.motions.resize(start.nodes.size());
   for (long k = spec.first; k <= spec.last; ++k) motion.times.push_back(double(k) / spec.fps);
+  const unsigned workers = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
+  const auto track = [&](std::vector<posetween::rigidd>& m, auto&& pose) {
+    m.reserve(motion.times.size());
+    for (long k = spec.first; k <= spec.last; ++k) m.push_back(pose(k));
+  };
   if (plan.by_hierarchy()) {  // every node follows its own track
-    for (std::size_t n = 0; n < start.nodes.size(); ++n)
-      for (long k = spec.first; k <= spec.last; ++k) motion.motions[n].push_back(plan.node_pose(n, k));
+    for_each_index(start.nodes.size(), workers,
+                   [&](std::size_t n) { track(motion.motions[n], [&](long k) { return plan.node_pose(n, k); }); });
   } else {  // mesh nodes move with their bodies; the rest keep their local transforms
-    for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+    for_each_index(plan.parts().size(), workers, [&](std::size_t p) {
       const std::size_t b = plan.body_of(p);
-      auto& m = motion.motions[std::size_t(plan.parts()[p].node)];
-      for (long k = spec.first; k <= spec.last; ++k) m.push_back(plan.pose(b, k));
-    }
+      track(motion.motions[std::size_t(plan.parts()[p].node)], [&](long k) { return plan.pose(b, k); });
+    });
   }
   outputs.write_with(0, [&](const byte_sink& put) {
     encode_gltf_scene(put, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
