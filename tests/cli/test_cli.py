@@ -1534,6 +1534,43 @@ class scenes(cli_case):
         out, _ = self.assert_ok(self.path("s.obj"), self.path("e.obj"), "-n", 3, "-o", self.path("y", "f%d.stl"), "--json")
         self.assertTrue(any("'p' (point) element" in w for w in json.loads(out)["warnings"]))
 
+    def test_gltf_lines_and_points_reach_obj_frames(self):
+        """glTF line strips and point clouds (a wireframe, a scan) beside a
+        box: OBJ frames write them as 'l' and 'p' on the moved vertices;
+        STL frames say they cannot; the animated GLB (START's document)
+        keeps their primitives as they are."""
+        rng = np.random.default_rng(5)
+        wire = np.cumsum(rng.normal(size=(6, 3)), axis=0)
+        scan = rng.normal(size=(6, 3)) + [5, 0, 0]
+        box_v, box_f = mf.box()
+        motions = [rigid_motion([0, 0, 0.7], [1, 0, 0]), rigid_motion([0.4, 0, 0], [0, 2, 0]), rigid_motion([0, 0.3, 0], [0, 0, 1])]
+        def write(path, moved):
+            meshes = [(apply(m, v) if moved else v, f, None, None)
+                      for m, (v, f) in zip(motions, ((wire, [[0, 1, 2], [3, 4, 5]]), (scan, [[0, 1, 2], [3, 4, 5]]), (box_v, box_f)))]
+            mf.write_gltf_scene(path, [{"name": n, "mesh": i} for i, n in enumerate(("wire", "scan", "box"))], [0, 1, 2], meshes)
+            doc = json.load(open(path))
+            doc["meshes"][0]["primitives"][0]["mode"] = 3  # a line strip through the six
+            doc["meshes"][1]["primitives"][0]["mode"] = 0  # six points
+            with open(path, "w") as f:
+                json.dump(doc, f)
+        write(self.path("s.gltf"), False)
+        write(self.path("e.gltf"), True)
+        _, err = self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o", self.path("o", "f%d.obj"))
+        self.assertNotIn("warning", err)
+        lines = open(self.path("o", "f2.obj")).read().splitlines()
+        self.assertEqual([l for l in lines if l.startswith(("l ", "p "))], ["l 1 2 3 4 5 6", "p 7 8 9 10 11 12"])
+        v = mf.read_obj(self.path("o", "f2.obj"))[0]
+        close(v[:6], apply(motions[0], wire), 2e-6)
+        close(v[6:12], apply(motions[1], scan), 2e-6)
+        _, err = self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o", self.path("x", "f%d.stl"))
+        self.assertIn("warning: %s: its 1 polyline and 6 points (glTF line and point primitives) are not in STL frames "
+                      "(faces only); OBJ frames keep them" % self.path("s.gltf"), err)
+        _, err = self.assert_ok(self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o", self.path("anim.glb"))
+        self.assertNotIn("warning", err)
+        self.validate(self.path("anim.glb"))
+        doc = mf.read_glb(self.path("anim.glb"))[0]
+        self.assertEqual([m["primitives"][0]["mode"] for m in doc["meshes"]], [3, 0, 4])
+
     def test_utf16_obj_start_gives_utf8_obj_frames(self):
         """A UTF-16 OBJ START (as assimp's box_UTF16BE.obj; Windows tools
         write them) with two named objects: read, and its OBJ frames copy

@@ -227,7 +227,7 @@ TEST_CASE("read_scene: glTF strips and fans become triangles, points and lines v
   const float quad[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
   const std::string b64 = base64(std::string(reinterpret_cast<const char*>(quad), sizeof quad));
   std::string prims;
-  for (const int mode : {5, 6, 0, 3}) prims += std::string(prims.empty() ? "" : ",") + R"({"attributes":{"POSITION":0},"mode":)" + std::to_string(mode) + "}";
+  for (const int mode : {5, 6, 0, 3, 1, 2}) prims += std::string(prims.empty() ? "" : ",") + R"({"attributes":{"POSITION":0},"mode":)" + std::to_string(mode) + "}";
   const std::string doc =
       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"name":"q","mesh":0}],)"
       R"("meshes":[{"primitives":[)" + prims + R"(]}],)"
@@ -235,9 +235,13 @@ TEST_CASE("read_scene: glTF strips and fans become triangles, points and lines v
       R"("bufferViews":[{"buffer":0,"byteLength":48}],)"
       R"("buffers":[{"byteLength":48,"uri":"data:application/octet-stream;base64,)" + b64 + R"("}]})";
   const scene_data s = read_scene(d.file("modes.gltf", doc));
-  CHECK(s.geometry.positions.size() == 16);  // four primitives of four vertices
+  CHECK(s.geometry.positions.size() == 24);  // six primitives of four vertices
   // the strip: (0 1 2) and (2 1 3) (every other triangle turned); the fan: (4 5 6), (4 6 7)
   CHECK(s.geometry.face_indices == std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3, 4, 5, 6, 4, 6, 7});
+  // points 8 to 11; a strip 12 to 15; two lines (16 17) (18 19); a loop 20 to 23 and back to 20
+  CHECK(s.geometry.point_indices == std::vector<std::uint32_t>{8, 9, 10, 11});
+  CHECK(s.geometry.line_sizes == std::vector<std::uint32_t>{4, 2, 2, 5});
+  CHECK(s.geometry.line_indices == std::vector<std::uint32_t>{12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 20});
   CHECK(s.warnings.empty());
 }
 

@@ -71,11 +71,28 @@ run_figures run_figures_of(const job& j, const motion_plan& plan, const output_s
   return d;
 }
 
+/// Counted for a message: "1 point", "3 polylines".
+std::string counted(std::size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
 /// START's OBJ line and point elements reach OBJ frames only (copied with
-/// START's lines); any other output is told without them.
-void warn_dropped_elements(const std::string& start_path, const scene_data& start, const output_spec& spec,
-                           const teller& say) {
+/// START's lines); glTF's point and line primitives reach OBJ frames and an
+/// animated glTF that is START's document; any other output is told
+/// without them.
+void warn_dropped_elements(const std::string& start_path, const scene_data& start, const std::vector<part>& parts,
+                           const output_spec& spec, const teller& say) {
   const bool obj = spec.pattern && spec.format == mesh_format::obj;
+  const mesh& g = start.geometry;
+  if ((!g.line_sizes.empty() || !g.point_indices.empty()) && !obj && !writes_start_document(parts, start, spec)) {
+    std::string what = g.line_sizes.empty() ? "" : counted(g.line_sizes.size(), "polyline");
+    if (!g.line_sizes.empty() && !g.point_indices.empty()) what += " and ";
+    if (!g.point_indices.empty()) what += counted(g.point_indices.size(), "point");
+    say.warn(start_path + ": its " + what + " (glTF line and point primitives) are not in " +
+             (spec.pattern ? std::string(name_of(spec.format)) + " frames (faces only)"
+                           : std::string("the animated ") + name_of(spec.format) + ", built afresh here (faces only)") +
+             "; OBJ frames keep them" + (spec.pattern ? ", and an animated glTF of several parts" : ""));
+  }
   if (start.obj_lines + start.obj_points == 0 || (obj && spec.keep_obj_lines)) return;
   std::string what;
   if (start.obj_lines) what = std::to_string(start.obj_lines) + " 'l' (line) element" + (start.obj_lines > 1 ? "s" : "");
@@ -118,7 +135,7 @@ void run(const job& j, const events& e, report& out) {
   const auto t0 = clock::now();
   poses in = read_poses(j, say);
   const scene_data& start = in.start;
-  warn_dropped_elements(j.inputs[0], start, spec, say);
+  warn_dropped_elements(j.inputs[0], start, in.parts, spec, say);
   const auto t1 = clock::now();
   if (e.cancelled && e.cancelled()) throw interrupted_error("interrupted");
 

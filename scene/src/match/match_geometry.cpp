@@ -130,8 +130,10 @@ geometry_match match_geometry(const mesh& start, const std::string& start_path, 
     const double w = weld_tolerance(start.positions, pose.positions, options.tolerance);
     const welded a = weld(start.positions, w), b = weld(pose.positions, w);
     if (a.points.size() != b.points.size()) return match_surface(start, start_path, pose, pose_path, options, a, b);
-    geometry_match g = match_geometry(mesh{a.points, {}, {}, {}, {}, {}}, start_path, mesh{b.points, {}, {}, {}, {}, {}},
-                                      pose_path, options);
+    mesh ma, mb;  // the welded points alone
+    ma.positions = a.points;
+    mb.positions = b.points;
+    geometry_match g = match_geometry(ma, start_path, mb, pose_path, options);
     std::vector<std::uint32_t> partner(start.positions.size());
     for (std::size_t i = 0; i < partner.size(); ++i) partner[i] = b.first[g.partner[a.cluster[i]]];
     g.partner = std::move(partner);

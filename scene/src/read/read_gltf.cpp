@@ -325,8 +325,27 @@ class scene_builder {
       return;
     }
     const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    const std::vector<std::uint32_t> idx = indices_of(prim, count);  // checked for points and lines too
+    const std::vector<std::uint32_t> idx = indices_of(prim, count);
     if (mode >= TINYGLTF_MODE_TRIANGLES) add_triangles(idx, mode, base, flip);
+    else add_points_and_lines(idx, mode, base);
+  }
+
+  /// Points (mode 0), separate lines (1), a loop (2) or a strip (3), for the
+  /// outputs that can hold them (OBJ 'p' and 'l').
+  void add_points_and_lines(const std::vector<std::uint32_t>& idx, int mode, std::size_t base) {
+    mesh& out = out_.geometry;
+    const auto line = [&](std::size_t from, std::size_t n, bool loop) {
+      if (n < 2) return;
+      out.line_sizes.push_back(std::uint32_t(n + (loop ? 1 : 0)));
+      for (std::size_t k = 0; k < n; ++k) out.line_indices.push_back(std::uint32_t(base) + idx[from + k]);
+      if (loop) out.line_indices.push_back(std::uint32_t(base) + idx[from]);
+    };
+    if (mode == TINYGLTF_MODE_POINTS)
+      for (const std::uint32_t i : idx) out.point_indices.push_back(std::uint32_t(base) + i);
+    else if (mode == TINYGLTF_MODE_LINE)
+      for (std::size_t k = 0; k + 1 < idx.size(); k += 2) line(k, 2, false);
+    else
+      line(0, idx.size(), mode == TINYGLTF_MODE_LINE_LOOP && idx.size() > 2);
   }
 
   void add_normals(const std::vector<double>& n, const glm::dmat3& nmat, std::size_t base, std::size_t count) {

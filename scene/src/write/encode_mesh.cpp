@@ -70,6 +70,24 @@ void encode_obj(text& o, const mesh& topo, const std::vector<vec3d>& pos, const 
     }
     o.end_line();
   }
+  // glTF's lines and points (a wireframe, a scan), 16 points a 'p' line.
+  k = 0;
+  for (const std::uint32_t size : topo.line_sizes) {
+    o.put('l');
+    for (std::uint32_t j = 0; j < size; ++j, ++k) {
+      o.put(' ');
+      o.integer(std::uint64_t(topo.line_indices[k]) + 1);
+    }
+    o.end_line();
+  }
+  for (std::size_t p = 0; p < topo.point_indices.size(); p += 16) {
+    o.put('p');
+    for (std::size_t j = p; j < std::min(p + 16, topo.point_indices.size()); ++j) {
+      o.put(' ');
+      o.integer(std::uint64_t(topo.point_indices[j]) + 1);
+    }
+    o.end_line();
+  }
 }
 
 void encode_off(text& o, const mesh& topo, const std::vector<vec3d>& pos) {

@@ -240,11 +240,15 @@ std::vector<std::string> output_paths(const output_spec& spec) {
   return paths;
 }
 
+bool writes_start_document(const std::vector<part>& parts, const scene_data& start, const output_spec& spec) {
+  bool document = !spec.pattern && parts.size() > 1 && !start.nodes.empty();
+  for (const part& p : parts) document = document && p.node >= 0;
+  return document;
+}
+
 void write_frames(const motion_plan& plan, const scene_data& start, const std::string& start_path, const output_spec& spec,
                   output_set& outputs, const write_events& events) {
-  bool document = !spec.pattern && plan.parts().size() > 1 && !start.nodes.empty();
-  for (const part& p : plan.parts()) document = document && p.node >= 0;
-  if (document)
+  if (writes_start_document(plan.parts(), start, spec))
     write_scene_animation(plan, start, start_path, spec, outputs, events);
   else if (!spec.pattern)
     write_animation(plan, start.geometry, spec, outputs, events);

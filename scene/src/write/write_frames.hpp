@@ -53,6 +53,10 @@ output_spec make_output_spec(const std::string& path);
 /// The final paths, in frame order (one path for an animated glTF).
 std::vector<std::string> output_paths(const output_spec& spec);
 
+/// Whether the animated glTF of `spec` is START's own document plus the
+/// animation: for a glTF START of several parts, each a node.
+bool writes_start_document(const std::vector<part>& parts, const scene_data& start, const output_spec& spec);
+
 /// Writes every output of `spec` into `outputs` (not yet committed).
 /// An animated glTF of a glTF scene of several parts is START's own
 /// document plus the animation (encode_gltf_scene.hpp); any other is built

@@ -31,6 +31,13 @@ struct mesh {
   std::vector<glm::dvec2> corner_texcoords;
   std::vector<std::uint32_t> face_sizes;
   std::vector<std::uint32_t> face_indices;
+  /// glTF's point and line primitives (modes 0 to 3): the vertices drawn
+  /// as points, and polylines (line_sizes[l] vertex indices each,
+  /// concatenated in line_indices; a loop repeats its first vertex at the
+  /// end). OBJ frames write them as 'p' and 'l'. (An OBJ START's own 'p'
+  /// and 'l' stay in its lines: see scene_data.)
+  std::vector<std::uint32_t> point_indices;
+  std::vector<std::uint32_t> line_sizes, line_indices;
 };
 
 /// A named piece of a scene (a glTF mesh node, an OBJ 'o' block or 'g'
