@@ -239,7 +239,10 @@ def test_warnings_and_messages(tmp_path, capfd):
 def test_ctrl_c_stops_tween_and_leaves_nothing(tmp_path):
     """SIGINT during a long job: KeyboardInterrupt, no output on disk."""
     script = textwrap.dedent("""
-        import os, sys, time, numpy as np
+        import os, signal, sys, time, numpy as np
+        # Python keeps SIGINT ignored when it starts with it ignored (a
+        # background job of a script): the test wants the default handler.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         sys.path.insert(0, %r)
         import meshfiles as mf, posetween as pt
         tmp = %r

@@ -130,6 +130,50 @@ TEST_CASE("motion_plan: a key that is not a rigid motion is refused, naming it",
   }
 }
 
+TEST_CASE("motion_plan: hundreds of parts far from the origin, bodies interleaved, three keys", "[stages][plan]") {
+  // 150 parts, part p in body p % 5 (body 4 still), each body a motion of
+  // its own at each key: the bodies' members lie across the blocks of 64
+  // that grouping tests at once, a million units from the origin.
+  mesh m;
+  const mesh one = asymmetric_mesh();
+  std::vector<part> parts;
+  const std::size_t count = 150, bodies = 5;
+  for (std::size_t c = 0; c < count; ++c) {
+    part p;
+    p.name = "p" + std::to_string(c);
+    const std::uint32_t base = std::uint32_t(m.positions.size());
+    const vec3d at(1e6 + 7.0 * double(c), 3.0 * double(c % 11), -2.0 * double(c % 7));
+    for (std::size_t i = 0; i < one.positions.size(); ++i) {
+      m.positions.push_back(one.positions[i] + at);
+      p.vertices.push_back(base + std::uint32_t(i));
+    }
+    parts.push_back(p);
+  }
+  auto motion = [&](std::size_t body, int key) {
+    if (body == bodies - 1) return rigidd::identity();
+    const vec3d axis(1.0 + double(body), double(key), 2.0 - double(body));
+    const vec3d pivot(1e6 + 500, 10, -5);
+    const rigidd turn = rigidd::about(quatd::from_axis_angle(axis, 0.3 * double(key) + 0.2 * double(body)), pivot);
+    return rigidd{turn.rotation, turn.translation + vec3d(double(body), 4.0 * double(key), 0)};
+  };
+  std::vector<matched_pose> keys{{"start.obj", m.positions, {}}};
+  for (int k = 1; k <= 2; ++k) {
+    matched_pose key{"key" + std::to_string(k) + ".obj", m.positions, {}};
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+      key.positions[i] = motion(i / one.positions.size() % bodies, k).apply(m.positions[i]);
+    keys.push_back(key);
+  }
+  plan_settings s;
+  s.frames = 21;
+  s.key_frames = {0, 10, 20};
+  std::vector<std::string> warnings;
+  const motion_plan plan(m, parts, keys, s, warnings);
+  REQUIRE(plan.bodies().size() == bodies);
+  for (std::size_t c = 0; c < count; ++c) CHECK(plan.body_of(c) == c % bodies);
+  CHECK(plan.bodies()[bodies - 1].still);
+  CHECK(plan.bodies()[0].name == "p0 (+29 parts)");
+}
+
 TEST_CASE("motion_plan: parts move on their own; parts that move together form one body", "[stages][plan]") {
   // Four copies of the mesh side by side: a and b move together, c alone,
   // d stays where it is.

@@ -68,6 +68,7 @@ class solver {
       // A pair of the last phase that is within the new epsilon of its
       // row's best stays (epsilon complementary slackness holds for it);
       // the other rows bid again.
+      costs_.paired(col_of_);
       std::fill(owner.begin(), owner.end(), none);
       queue.clear();
       for (std::size_t i = n_; i-- > 0;) {
@@ -95,7 +96,11 @@ class solver {
           }
           w2 = std::min(w2, bound_[i]);
           if (w2 < bound_[i] || bound_[i] == inf || pass == 1) break;
-          choose(i, false);  // another pair may be second (or first) now
+          // Another pair may be second (or first) now. A row that has to ask
+          // again keeps 16 more candidates, up to 64 (on bench/parts_bench.py's
+          // 16,384 boxes: a third fewer questions and tree nodes).
+          keep_[i] = std::min<std::size_t>(keep_[i] + 16, std::max<std::size_t>(keep_[i], 64));
+          choose(i, false);
         }
         if (w2 == inf) w2 = w1;  // the row's only pair
         v_[j1] -= w2 - w1 + eps;

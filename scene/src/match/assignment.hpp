@@ -48,8 +48,12 @@ class assignment_costs {
   /// The largest cost of an allowed pair, or a bound above it (it scales
   /// the solver's tolerance). This one asks for every row.
   virtual double largest(std::size_t n) const;
-  /// Told when v[j] has decreased.
+  /// Told each time v[j] has decreased (a problem may keep a copy of v).
   virtual void lowered(std::uint32_t /*j*/, const std::vector<double>& /*v*/) const {}
+  /// Told the solver's pairs (the column of each row, or a number >= n for
+  /// none) at the start of each auction phase, where a problem may tighten
+  /// its bounds with them.
+  virtual void paired(const std::vector<std::uint32_t>& /*column_of*/) const {}
 };
 
 /// The column of each of the `n` rows in a cheapest complete pairing, or an

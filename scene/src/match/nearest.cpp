@@ -1,6 +1,7 @@
 #include "match/nearest.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -57,8 +58,9 @@ body make_body(const mesh& m, const part& p) {
 /// Columns (the pose's centroids) in a k-d tree whose nodes know the
 /// largest v of their columns, so that the columns of least
 /// distance - v[j] are found by branch and bound: a node's bound is the
-/// distance to its box minus that largest v. v only decreases, so a stale
-/// largest v is still a bound; lowered() keeps it tight.
+/// distance to its box minus that largest v, or a plane's (bound()). v only
+/// decreases, so a stale largest v is still a bound; lowered() keeps it
+/// tight.
 class column_tree {
  public:
   struct found {
@@ -67,33 +69,76 @@ class column_tree {
     bool operator<(const found& o) const { return key < o.key; }
   };
 
-  /// The tree over `columns`, whose centroids are points[j].
-  void build(std::vector<std::uint32_t> columns, const std::vector<vec3d>& points, std::vector<std::uint32_t>& leaf_of,
+  /// The tree over `columns`, whose centroids are points[j]; slot_of[j]
+  /// becomes column j's place in the tree's order, tree_of[j] `tree`.
+  void build(std::vector<std::uint32_t> columns, const std::vector<vec3d>& points, std::vector<std::uint32_t>& slot_of,
              std::uint32_t tree, std::vector<std::uint32_t>& tree_of) {
     items_ = std::move(columns);
     nodes_.clear();
     if (items_.empty()) return;
     nodes_.reserve(4 * items_.size() / leaf_size + 2);
     nodes_.emplace_back();
-    make(0, 0, items_.size(), none, points, leaf_of);
+    leaf_.assign(items_.size(), 0);
+    make(0, 0, items_.size(), none, points);
     at_.clear();
-    for (const std::uint32_t j : items_) tree_of[j] = tree, at_.push_back(points[j]);
+    for (std::size_t e = 0; e < items_.size(); ++e)
+      tree_of[items_[e]] = tree, slot_of[items_[e]] = std::uint32_t(e), at_.push_back(points[items_[e]]);
+    px_.clear(), py_.clear(), pz_.clear();
+    for (const vec3d& p : at_) px_.push_back(p.x), py_.push_back(p.y), pz_.push_back(p.z);
+    v_.assign(items_.size(), 0);  // v starts at 0
   }
 
-  /// Adds this tree's columns of least key to `best` (a max-heap holding
-  /// at most `limit`).
-  void search(const vec3d& a, const std::vector<vec3d>& points, const std::vector<double>& v, std::size_t limit,
-              std::vector<found>& best) const {
-    if (!nodes_.empty()) visit(0, a, points, v, limit, best);
+  /// One search: from point `at`, the columns of least key into `best` (a
+  /// max-heap holding at most `limit`), where those whose `seen` entry is
+  /// `stamp` are already.
+  struct query {
+    vec3d at;
+    std::size_t limit;
+    std::vector<found>& best;
+    const std::vector<std::uint32_t>& seen;
+    std::uint32_t stamp;
+    double threshold() const { return best.size() < limit ? std::numeric_limits<double>::infinity() : best.front().key; }
+  };
+
+  void search(query& q) const {
+    if (!nodes_.empty()) visit(0, q);
   }
 
-  /// v[j] decreased: the largest v on the path from its leaf up.
-  void lowered(std::uint32_t leaf, const std::vector<double>& v) {
-    for (std::uint32_t k = leaf; k != none; k = nodes_[k].parent) {
+  /// Aims the plane bounds: `from[e]` is the point of the row paired with
+  /// the column in slot e (NaN if none). A node's aim is the mean direction
+  /// of its columns from their rows (v's gradient at the optimum, where v
+  /// grows by the travel along each pair), its top the largest v - aim .
+  /// (y - centre) of its points.
+  void aim(const std::vector<vec3d>& from) {
+    std::vector<vec3d> sum(nodes_.size(), vec3d(0));
+    for (std::size_t k = nodes_.size(); k-- > 0;) {  // children after parents
+      node& x = nodes_[k];
+      if (x.left == none) {
+        for (std::size_t e = x.begin; e < x.end; ++e) {
+          const vec3d d = at_[e] - from[e];
+          const double len = travel(at_[e], from[e]);
+          if (len > 0 && std::isfinite(len)) sum[k] += d / len;
+        }
+      } else {
+        sum[k] = sum[x.left] + sum[x.left + 1];
+      }
+      const double len = posetween::detail::norm(sum[k]);
+      x.aim = len > 0 ? sum[k] / len : vec3d(0);
+      x.top = top_of(x);
+    }
+  }
+
+  /// The column in `slot` has a lower v now: its copy, and the largest v
+  /// on the path from its leaf up (its leaf's top too; the others' stay
+  /// bounds, as v only decreases).
+  void lowered(std::uint32_t slot, double v) {
+    v_[slot] = v;
+    nodes_[leaf_[slot]].top = top_of(nodes_[leaf_[slot]]);
+    for (std::uint32_t k = leaf_[slot]; k != none; k = nodes_[k].parent) {
       node& x = nodes_[k];
       double m = -std::numeric_limits<double>::infinity();
       if (x.left == none)
-        for (std::size_t e = x.begin; e < x.end; ++e) m = std::max(m, v[items_[e]]);
+        for (std::size_t e = x.begin; e < x.end; ++e) m = std::max(m, v_[e]);
       else
         m = std::max(nodes_[x.left].vmax, nodes_[x.left + 1].vmax);
       if (m == x.vmax) break;
@@ -109,18 +154,24 @@ class column_tree {
     std::size_t begin, end;
     std::uint32_t left, parent;  // children at left and left + 1
     double vmax;
+    // The plane bound: the box's centre, the largest distance of a point
+    // from it, an aim (a vector of length at most 1) and the largest
+    // v - aim . (y - centre) of its points y.
+    vec3d centre{0}, aim{0};
+    double radius = 0, top = 0;
   };
 
   /// Fills node k (already allocated) over items_[b, e).
-  void make(std::uint32_t k, std::size_t b, std::size_t e, std::uint32_t parent, const std::vector<vec3d>& points,
-            std::vector<std::uint32_t>& leaf_of) {
+  void make(std::uint32_t k, std::size_t b, std::size_t e, std::uint32_t parent, const std::vector<vec3d>& points) {
     node x{points[items_[b]], points[items_[b]], b, e, none, parent, 0};  // v starts at 0
     for (std::size_t i = b; i < e; ++i)
       for (int c = 0; c < 3; ++c)
         x.lo[c] = std::min(x.lo[c], points[items_[i]][c]), x.hi[c] = std::max(x.hi[c], points[items_[i]][c]);
+    x.centre = (x.lo + x.hi) * 0.5;
+    for (std::size_t i = b; i < e; ++i) x.radius = std::max(x.radius, travel(points[items_[i]], x.centre));
     if (e - b <= leaf_size) {
       nodes_[k] = x;
-      for (std::size_t i = b; i < e; ++i) leaf_of[items_[i]] = k;
+      for (std::size_t i = b; i < e; ++i) leaf_[i] = k;
       return;
     }
     int axis = 0;
@@ -133,8 +184,8 @@ class column_tree {
     nodes_[k] = x;
     nodes_.emplace_back();
     nodes_.emplace_back();
-    make(x.left, b, m, k, points, leaf_of);
-    make(x.left + 1, m, e, k, points, leaf_of);
+    make(x.left, b, m, k, points);
+    make(x.left + 1, m, e, k, points);
   }
 
   double box_distance(const node& x, const vec3d& a) const {
@@ -146,15 +197,62 @@ class column_tree {
     return std::sqrt(s);
   }
 
-  void visit(std::uint32_t k, const vec3d& a, const std::vector<vec3d>& points, const std::vector<double>& v,
-             std::size_t limit, std::vector<found>& best) const {
+  /// A lower bound of |y - a| - v over node x's points y: the box's (its
+  /// distance less the largest v), and where that does not reach `limit`,
+  /// the larger of it and the plane's. With u the direction from a to the
+  /// centre c, |y - a| >= u . (y - a) = |c - a| + aim . (y - c) + (u - aim)
+  /// . (y - c), so |y - a| - v >= |c - a| - top - |u - aim| radius: near the
+  /// least key itself when the aim is v's gradient and a lies behind the
+  /// node along it, as the rows whose best columns the node holds do (v
+  /// grows along their paths at unit rate), where the box's bound is short
+  /// by about the node's size (v varies by that much across it). On
+  /// bench/parts_bench.py's 16,384 boxes: half the nodes and points.
+  double bound(const node& x, const vec3d& a, double limit) const {
+    const double box = box_distance(x, a) - x.vmax;
+    if (!(box < limit)) return box;
+    const vec3d ca = x.centre - a;
+    const double dd = posetween::detail::dot(ca, ca);
+    if (!(dd > 0 && dd < 1e290)) return box;
+    const double dist = std::sqrt(dd);
+    const double off = std::sqrt(std::max(0.0, 1 - 2 * posetween::detail::dot(x.aim, ca) / dist +
+                                                   posetween::detail::dot(x.aim, x.aim)));
+    // Less a margin far above the rounding of the terms.
+    const double slack = 1e-12 * (dist + x.radius + std::abs(x.top));
+    return std::max(box, dist - x.top - off * x.radius - slack);
+  }
+
+  /// The largest v - aim . (y - centre) of node x's points.
+  double top_of(const node& x) const {
+    double m = -std::numeric_limits<double>::infinity();
+    for (std::size_t e = x.begin; e < x.end; ++e) m = std::max(m, v_[e] - posetween::detail::dot(x.aim, at_[e] - x.centre));
+    return m;
+  }
+
+  void visit(std::uint32_t k, query& q) const {
     const node& x = nodes_[k];
+    const vec3d& a = q.at;
+    std::vector<found>& best = q.best;
     if (x.left == none) {
+      // A point no nearer than the least key so far allows (plus a margin
+      // for rounding) is passed over on its squared distance, with no
+      // square root: the whole leaf at once, in a loop the compiler
+      // vectorises, then the few that pass.
+      const double thr = q.threshold();
+      const std::size_t count = x.end - x.begin;
+      const double *px = px_.data() + x.begin, *py = py_.data() + x.begin, *pz = pz_.data() + x.begin,
+                   *pv = v_.data() + x.begin;
+      std::array<char, leaf_size> pass;
+      for (std::size_t e = 0; e < count; ++e) {
+        const double dx = px[e] - a.x, dy = py[e] - a.y, dz = pz[e] - a.z;
+        const double room = thr + pv[e];
+        pass[e] = (room > 0) & (dx * dx + dy * dy + dz * dz < room * room * (1 + 1e-12));
+      }
       for (std::size_t e = x.begin; e < x.end; ++e) {
+        if (!pass[e - x.begin] || q.seen[items_[e]] == q.stamp) continue;
         const std::uint32_t j = items_[e];
         const double cost = travel(at_[e], a);
-        const double key = cost - v[j];
-        if (best.size() < limit) {
+        const double key = cost - v_[e];
+        if (best.size() < q.limit) {
           best.push_back({key, {j, cost}});
           std::push_heap(best.begin(), best.end());
         } else if (key < best.front().key) {
@@ -166,16 +264,21 @@ class column_tree {
       return;
     }
     const node &l = nodes_[x.left], &r = nodes_[x.left + 1];
-    const double bl = box_distance(l, a) - l.vmax, br = box_distance(r, a) - r.vmax;
+    const double thr = q.threshold();
+    const double bl = bound(l, a, thr), br = bound(r, a, thr);
     const std::uint32_t first = bl <= br ? x.left : x.left + 1;
     const double b1 = std::min(bl, br), b2 = std::max(bl, br);
-    auto open = [&](double bound) { return best.size() < limit || bound < best.front().key; };
-    if (open(b1)) visit(first, a, points, v, limit, best);
-    if (open(b2)) visit(first == x.left ? x.left + 1 : x.left, a, points, v, limit, best);
+    if (b1 < q.threshold()) visit(first, q);
+    if (b2 < q.threshold()) visit(first == x.left ? x.left + 1 : x.left, q);
   }
 
   std::vector<std::uint32_t> items_;
-  std::vector<vec3d> at_;  // points[items_[e]], in the leaves' order (no indirection in the queries)
+  // In the leaves' order (no indirection in the queries): points[items_[e]],
+  // its v (a copy of the solver's), its leaf.
+  std::vector<vec3d> at_;
+  std::vector<double> px_, py_, pz_;  // at_'s coordinates apart (the leaves' vector loop)
+  std::vector<double> v_;
+  std::vector<std::uint32_t> leaf_;
   std::vector<node> nodes_;
 };
 
@@ -231,11 +334,13 @@ class shapes final : public assignment_costs {
     stats_.clusters = clusters_.size();
     // The pose's centroids, a tree per cluster.
     for (std::size_t j = 0; j < n_; ++j) centres_.push_back(bodies_[n_ + j].centre);
-    leaf_of_.assign(n_, 0);
+    slot_of_.assign(n_, 0);
+    seen_.assign(n_, 0);
+    after_.assign(n_, std::uint32_t(-1));
     tree_of_.assign(n_, 0);
     trees_.resize(clusters_.size());
     for (std::size_t c = 0; c < clusters_.size(); ++c)
-      trees_[c].build(clusters_[c].columns, centres_, leaf_of_, std::uint32_t(c), tree_of_);
+      trees_[c].build(clusters_[c].columns, centres_, slot_of_, std::uint32_t(c), tree_of_);
     vec3d lo = bodies_[0].centre, hi = lo;
     for (const auto& b : bodies_)
       for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], b.centre[c]), hi[c] = std::max(hi[c], b.centre[c]);
@@ -249,12 +354,28 @@ class shapes final : public assignment_costs {
     const auto& partners = clusters_[bodies_[i].cluster].partners;
     for (const auto& p : partners)
       if (!p.second) return assignment_costs::cheapest(i, v, k, out);  // pairs decided one by one
+    // The row's last candidates and the column after them start the
+    // search at their keys now (v has only decreased since): a bound near
+    // the answer from the first node on.
     found_.clear();
-    for (const auto& p : partners) trees_[p.first].search(bodies_[i].centre, centres_, v, k + 1, found_);
+    if (++stamp_ == 0) std::fill(seen_.begin(), seen_.end(), 0), stamp_ = 1;
+    auto seed = [&](std::uint32_t j) {
+      if (j >= n_ || seen_[j] == stamp_ || found_.size() > k) return;
+      seen_[j] = stamp_;
+      const double cost = travel(centres_[j], bodies_[i].centre);
+      found_.push_back({cost - v[j], {j, cost}});
+    };
+    for (const auto& e : out) seed(e.column);
+    seed(after_[i]);
+    std::make_heap(found_.begin(), found_.end());
+    column_tree::query q{bodies_[i].centre, k + 1, found_, seen_, stamp_};
+    for (const auto& p : partners) trees_[p.first].search(q);
     double rest = std::numeric_limits<double>::infinity();
+    after_[i] = std::uint32_t(-1);
     if (found_.size() > k) {
       std::pop_heap(found_.begin(), found_.end());
       rest = found_.back().key;
+      after_[i] = found_.back().edge.column;
       found_.pop_back();
     }
     out.clear();
@@ -263,7 +384,16 @@ class shapes final : public assignment_costs {
   }
 
   void lowered(std::uint32_t j, const std::vector<double>& v) const override {
-    trees_[tree_of_[j]].lowered(leaf_of_[j], v);
+    trees_[tree_of_[j]].lowered(slot_of_[j], v[j]);
+  }
+
+  void paired(const std::vector<std::uint32_t>& column_of) const override {
+    std::vector<std::vector<vec3d>> from(trees_.size());
+    for (std::size_t c = 0; c < trees_.size(); ++c)
+      from[c].assign(clusters_[c].columns.size(), vec3d(std::numeric_limits<double>::quiet_NaN()));
+    for (std::size_t i = 0; i < n_; ++i)
+      if (column_of[i] < n_) from[tree_of_[column_of[i]]][slot_of_[column_of[i]]] = bodies_[i].centre;
+    for (std::size_t c = 0; c < trees_.size(); ++c) trees_[c].aim(from[c]);
   }
 
   void row(std::size_t i, std::vector<assignment_edge>& out) const override {
@@ -348,8 +478,10 @@ class shapes final : public assignment_costs {
   std::map<std::pair<std::size_t, std::size_t>, double> leader_fits_;
   std::vector<vec3d> centres_;  // the pose's centroids
   mutable std::vector<column_tree> trees_;  // per cluster; lowered() keeps their bounds tight
-  std::vector<std::uint32_t> leaf_of_, tree_of_;
+  std::vector<std::uint32_t> slot_of_, tree_of_;
   mutable std::vector<column_tree::found> found_;
+  mutable std::vector<std::uint32_t> seen_, after_;  // a search's seeds (by stamp_), each row's column after its candidates
+  mutable std::uint32_t stamp_ = 0;
   double largest_ = 0;
 };
 
