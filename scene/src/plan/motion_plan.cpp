@@ -152,35 +152,49 @@ void motion_plan::group_parts() {
   };
   // Each part is tried against every body so far, in order: a scene of
   // thousands of separate parts asks for millions of pairs (16,384 boxes:
-  // 134 million). So a condition that agree() implies comes first, over 64
-  // bodies at a time in a loop the compiler vectorises: the body's motion to
-  // key 1 (its representative's, as a matrix, one array per entry) carries
-  // p's centroid to within the tolerance plus far more than the rounding
-  // that separates it from carries()'s quaternion. agree() decides the
-  // bodies that pass.
+  // 134 million). So a condition that agree() implies comes first: at every
+  // key, the body's motion (its representative's, as a matrix, one array
+  // per entry) carries p's centroid to within the tolerance plus far more
+  // than the rounding that separates it from carries()'s quaternion; key 1
+  // over 64 bodies at a time in a loop the compiler vectorises, the other
+  // keys for the bodies that pass it. agree() decides the bodies that pass.
   std::vector<std::size_t> representative;
-  std::array<std::vector<double>, 12> motion;  // rows of R, then t
+  std::vector<std::array<std::vector<double>, 12>> motion(keys_.size());  // per key from 1: rows of R, then t
   double shift = 0;  // the largest |t| of a representative's motion
+  auto size = [](const vec3d& x) { return std::abs(x.x) + std::abs(x.y) + std::abs(x.z); };
+  auto reach = [&](std::size_t p, std::size_t j) {
+    const double room = tolerance_ + 1e-12 * (size(mean[0][p]) + size(mean[j][p]) + shift);
+    return room * room;
+  };
+  auto rows = [&](std::size_t j, std::size_t b, const double** m) {
+    for (std::size_t k = 0; k < 12; ++k) m[k] = motion[j][k].data() + b;
+  };
+  auto gap = [](const double* const* m, std::size_t r, const vec3d& a, const vec3d& want) {  // squared
+    const double x = m[0][r] * a.x + m[1][r] * a.y + m[2][r] * a.z + m[9][r] - want.x;
+    const double y = m[3][r] * a.x + m[4][r] * a.y + m[5][r] * a.z + m[10][r] - want.y;
+    const double z = m[6][r] * a.x + m[7][r] * a.y + m[8][r] * a.z + m[11][r] - want.z;
+    return x * x + y * y + z * z;
+  };
   constexpr std::size_t block = 64;
   std::array<char, block> close{};
   auto next = [&](std::size_t p, std::size_t b) {  // the first body from b that may agree
     if (keys_.size() < 2) return std::min(b, representative.size());
-    const vec3d a = mean[0][p], want = mean[1][p];
-    auto size = [](const vec3d& x) { return std::abs(x.x) + std::abs(x.y) + std::abs(x.z); };
-    const double room = tolerance_ + 1e-12 * (size(a) + size(want) + shift);
-    const double reach = room * room;
+    const vec3d& a = mean[0][p];
+    const double first = reach(p, 1);
     for (; b < representative.size(); b += block) {
       const std::size_t e = std::min(block, representative.size() - b);
       const double* m[12];
-      for (int k = 0; k < 12; ++k) m[k] = motion[std::size_t(k)].data() + b;
+      rows(1, b, m);
+      for (std::size_t r = 0; r < e; ++r) close[r] = !(gap(m, r, a, mean[1][p]) > first);  // NaN stays: agree() decides it
       for (std::size_t r = 0; r < e; ++r) {
-        const double x = m[0][r] * a.x + m[1][r] * a.y + m[2][r] * a.z + m[9][r] - want.x;
-        const double y = m[3][r] * a.x + m[4][r] * a.y + m[5][r] * a.z + m[10][r] - want.y;
-        const double z = m[6][r] * a.x + m[7][r] * a.y + m[8][r] * a.z + m[11][r] - want.z;
-        close[r] = !(x * x + y * y + z * z > reach);  // NaN stays: agree() decides it
+        bool all = close[r] != 0;
+        for (std::size_t j = 2; j < keys_.size() && all; ++j) {
+          const double* mj[12];
+          rows(j, b, mj);
+          all = !(gap(mj, r, a, mean[j][p]) > reach(p, j));
+        }
+        if (all) return b + r;
       }
-      for (std::size_t r = 0; r < e; ++r)
-        if (close[r]) return b + r;
     }
     return representative.size();
   };
@@ -190,13 +204,13 @@ void motion_plan::group_parts() {
     if (b == representative.size()) {
       representative.push_back(p);
       bodies_.emplace_back();
-      if (keys_.size() >= 2) {
-        const rigidd& x = part_fits_[p][1].transform;
+      for (std::size_t j = 1; j < keys_.size(); ++j) {
+        const rigidd& x = part_fits_[p][j].transform;
         const posetween::mat3<double> r = x.rotation.matrix();
         for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) motion[std::size_t(3 * i + k)].push_back(r[k][i]);  // glm: r[column][row]
-        for (int i = 0; i < 3; ++i) motion[std::size_t(9 + i)].push_back(x.translation[i]);
-        shift = std::max(shift, std::abs(x.translation.x) + std::abs(x.translation.y) + std::abs(x.translation.z));
+          for (int k = 0; k < 3; ++k) motion[j][std::size_t(3 * i + k)].push_back(r[k][i]);  // glm: r[column][row]
+        for (int i = 0; i < 3; ++i) motion[j][std::size_t(9 + i)].push_back(x.translation[i]);
+        shift = std::max(shift, size(x.translation));
       }
     }
     body_of_[p] = b;
