@@ -244,8 +244,9 @@ class column_tree {
       std::array<char, leaf_size> pass;
       for (std::size_t e = 0; e < count; ++e) {
         const double dx = px[e] - a.x, dy = py[e] - a.y, dz = pz[e] - a.z;
-        const double room = thr + pv[e];
-        pass[e] = (room > 0) & (dx * dx + dy * dy + dz * dz < room * room * (1 + 1e-12));
+        const double room = thr + pv[e], s = dx * dx + dy * dy + dz * dz;
+        // (A sum of squares that overflows goes to travel(), which scales.)
+        pass[e] = (room > 0) & ((s < room * room * (1 + 1e-12)) | !(s < std::numeric_limits<double>::infinity()));
       }
       for (std::size_t e = x.begin; e < x.end; ++e) {
         if (!pass[e - x.begin] || q.seen[items_[e]] == q.stamp) continue;
