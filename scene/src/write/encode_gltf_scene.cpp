@@ -331,13 +331,19 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   }
   appender add{doc, data, buffer};
 
+  std::vector<bool> reached;
+  const auto local = local_transforms(nodes, motion, reached);
+  const auto tracks = trs_tracks(nodes, motion, local, reached);
+  // The buffer at its final size at once (each view padded to 4 bytes): no
+  // copies and fresh pages as it grows (tens of MB for thousands of nodes).
+  std::size_t bytes = data.size() + 4 * motion.times.size() + 4;
+  for (const auto& t : tracks)
+    if (t.written) bytes += 4 * (t.translations.size() + t.rotations.size()) + 8;
+  data.reserve(bytes);
   std::vector<float> times;
   for (const double t : motion.times) times.push_back(float(t));
   const int input = add.accessor(times, "SCALAR", 1, true);
   json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
-  std::vector<bool> reached;
-  const auto local = local_transforms(nodes, motion, reached);
-  const auto tracks = trs_tracks(nodes, motion, local, reached);
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (!tracks[n].written) continue;
     if (!tracks[n].trs)
