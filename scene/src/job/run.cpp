@@ -71,9 +71,12 @@ run_figures run_figures_of(const job& j, const motion_plan& plan, const output_s
   return d;
 }
 
-/// Counted for a message: "1 point", "3 polylines".
-std::string counted(std::size_t n, const char* what) {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+/// Two counts for a message, those that are not zero: "1 polyline and 6
+/// points", "3 'p' (point) elements".
+std::string counted(std::size_t a, const char* what_a, std::size_t b, const char* what_b) {
+  const auto one = [](std::size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+  if (a == 0) return one(b, what_b);
+  return b == 0 ? one(a, what_a) : one(a, what_a) + " and " + one(b, what_b);
 }
 
 /// START's OBJ line and point elements reach OBJ frames only (copied with
@@ -85,20 +88,14 @@ void warn_dropped_elements(const std::string& start_path, const scene_data& star
   const bool obj = spec.pattern && spec.format == mesh_format::obj;
   const mesh& g = start.geometry;
   if ((!g.line_sizes.empty() || !g.point_indices.empty()) && !obj && !writes_start_document(parts, start, spec)) {
-    std::string what = g.line_sizes.empty() ? "" : counted(g.line_sizes.size(), "polyline");
-    if (!g.line_sizes.empty() && !g.point_indices.empty()) what += " and ";
-    if (!g.point_indices.empty()) what += counted(g.point_indices.size(), "point");
+    const std::string what = counted(g.line_sizes.size(), "polyline", g.point_indices.size(), "point");
     say.warn(start_path + ": its " + what + " (glTF line and point primitives) are not in " +
              (spec.pattern ? std::string(name_of(spec.format)) + " frames (faces only)"
                            : std::string("the animated ") + name_of(spec.format) + ", built afresh here (faces only)") +
              "; OBJ frames keep them" + (spec.pattern ? ", and an animated glTF of several parts" : ""));
   }
   if (start.obj_lines + start.obj_points == 0 || (obj && spec.keep_obj_lines)) return;
-  std::string what;
-  if (start.obj_lines) what = std::to_string(start.obj_lines) + " 'l' (line) element" + (start.obj_lines > 1 ? "s" : "");
-  if (start.obj_lines && start.obj_points) what += " and ";
-  if (start.obj_points)
-    what += std::to_string(start.obj_points) + " 'p' (point) element" + (start.obj_points > 1 ? "s" : "");
+  const std::string what = counted(start.obj_lines, "'l' (line) element", start.obj_points, "'p' (point) element");
   const std::string output = obj            ? std::string("OBJ frames of --parts whole (plain frames)")
                              : spec.pattern ? std::string(name_of(spec.format)) + " frames (faces only)"
                                             : std::string("the animated ") + name_of(spec.format) + " (faces only)";
