@@ -56,10 +56,9 @@ promises check_before_reading(const std::string& path, mesh_format format, std::
 ///   only where its header promises one, and else takes the colour's
 ///   numbers for the next face's, so that every later face is lost; and a
 ///   face line short of its indices refused (OpenMesh would complete it
-///   from the face before). Done
-///   only when the file has a line per vertex and per face, as the header
-///   counts them (OFF is free-form; a file laid out otherwise is passed on
-///   as it is).
+///   from the face before). Done only when the file has a line per vertex
+///   and per face, as the header counts them (OFF is free-form; a file laid
+///   out otherwise is passed on as it is).
 std::string off_for_openmesh(const std::string& path, const std::string& text, const declared_counts& counts) {
   std::vector<std::pair<std::size_t, std::size_t>> lines;  // [begin, end) of each line kept
   for (std::size_t i = 0; i < text.size();) {
