@@ -20,6 +20,18 @@ find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geome
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
+# The viewer's page and script (viewer/: the script bundled from npm's
+# three.js by viewer/build.sh, committed), compiled in as data so that
+# -o anim.html needs no file beside tween_cli.
+set(_pt_viewer_files ${PROJECT_SOURCE_DIR}/viewer/src/page.html ${PROJECT_SOURCE_DIR}/viewer/dist/viewer.min.js)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+          "-DNAMES=viewer_page_html|viewer_script" "-DFILES=${PROJECT_SOURCE_DIR}/viewer/src/page.html|${PROJECT_SOURCE_DIR}/viewer/dist/viewer.min.js"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${_pt_viewer_files} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the viewer's page and script"
+  VERBATIM)
+
 add_library(posetween_scene STATIC
   src/common/formats.cpp src/common/console.cpp src/common/text_encoding.cpp
   src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
@@ -27,7 +39,8 @@ add_library(posetween_scene STATIC
   src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp
   src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/plan.cpp
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
-  src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp
+  src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp src/write/encode_html.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
   src/job/options.cpp src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp)
 add_library(posetween::scene ALIAS posetween_scene)
 set_target_properties(posetween_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene

@@ -60,6 +60,7 @@ packages=(build-essential cmake pkg-config
           python3-dev python3-venv python3-pip   # the Python package (pip install .)
           assimp-testmodels   # outside models for the tests (Khronos glTF samples)
           mono-devel          # the C# binding's tests (mcs, mono)
+          chromium            # the HTML viewer's tests (headless, through npm's playwright-core)
           libclang-rt-14-dev) # FuzzedDataProvider.h, for the fuzz targets' replay tests
 # Node.js runs the glTF validator in the tests; keep a Node the machine already has.
 command -v node >/dev/null || packages+=(nodejs)
@@ -91,8 +92,13 @@ export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
 
-# The Khronos glTF-Validator, pinned in tests/gltf/package.json.
-if [ -f tests/gltf/package.json ]; then
-  (cd tests/gltf && npm ci --no-audit --no-fund --loglevel=error)
-fi
+# The Khronos glTF-Validator, pinned in tests/gltf/package.json; the
+# viewer's three.js, esbuild and playwright-core, pinned in
+# viewer/package-lock.json (viewer/build.sh rebuilds the page's script from
+# them; the tests drive Debian's chromium with playwright-core).
+for dir in tests/gltf viewer; do
+  if [ -f "$dir/package.json" ]; then
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+done
 echo "install-deps.sh: dependencies installed"

@@ -74,6 +74,7 @@ set_tests_properties(consumer.find_package consumer.add_subdirectory PROPERTIES 
 if(POSETWEEN_BUILD_TOOLS)
   add_subdirectory(cli)
   add_subdirectory(render)
+  add_subdirectory(viewer)
 endif()
 
 # install-deps.sh derives deb-src from the machine's deb entries.

@@ -62,7 +62,8 @@ void add_options(CLI::App& app, settings& s) {
       ->expected(2, -1);
   app.add_option("-n,--frames", j.frames, "number of frames N >= 2; frame k is at t = k / (N - 1)")->required();
   app.add_option("-o,--output", j.output, "frames/frame_%04d.obj (also .ply .off .stl .glb): one file per frame;\n"
-                                          "anim.glb or anim.gltf: one animated glTF")
+                                          "anim.glb or anim.gltf: one animated glTF;\n"
+                                          "anim.html: that GLB in a page that plays it (t slider, offline)")
       ->required();
   app.add_option("--motion", s.motion, "decoupled: the pivot moves straight while the mesh turns about it;\n"
                                        "screw: rotation about one fixed axis plus a slide along it")
@@ -151,9 +152,10 @@ int main(int argc, char** argv) {
   settings s;
   CLI::App app{
       "Interpolates the rigid motion through two or more poses of the same mesh and writes\n"
-      "it as a sequence of frames or as one animated glTF.\n\n"
+      "it as a sequence of frames, as one animated glTF or as a page that plays it.\n\n"
       "  tween_cli start.obj end.obj -n 30 -o frames/frame_%04d.obj\n"
       "  tween_cli start.ply end.ply -n 48 -o anim.glb --fps 24\n"
+      "  tween_cli start.glb end.glb -n 60 -o anim.html   (open it in any browser)\n"
       "  tween_cli a.obj b.obj c.obj -n 90 -o anim.glb --interp smooth --key-frames 0,30,89\n",
       "tween_cli"};
   add_options(app, s);

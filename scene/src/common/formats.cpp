@@ -5,9 +5,21 @@
 
 namespace posetween::scene {
 
-std::optional<mesh_format> format_of(const std::string& path) {
+namespace {
+std::string extension_of(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+}  // namespace
+
+bool is_page(const std::string& path) {
+  const std::string ext = extension_of(path);
+  return ext == ".html" || ext == ".htm";
+}
+
+std::optional<mesh_format> format_of(const std::string& path) {
+  const std::string ext = extension_of(path);
   if (ext == ".obj") return mesh_format::obj;
   if (ext == ".off") return mesh_format::off;
   if (ext == ".ply") return mesh_format::ply;

@@ -88,6 +88,7 @@ output_spec output_spec_of(const job& j) {
   o.first = first;
   o.last = last;
   o.start_number = j.start_number;
+  o.frames = j.frames;
   o.fps = j.fps;
   o.numbers = number_format{j.precision};
   o.threads = j.threads;

@@ -9,7 +9,9 @@
 
 #include "write/encode_gltf.hpp"
 #include "write/encode_gltf_scene.hpp"
+#include "write/gltf_file.hpp"
 #include "write/obj_template.hpp"
+#include <posetween/scene/viewer.hpp>
 #include "match/parts.hpp"
 
 namespace posetween::scene {
@@ -72,6 +74,36 @@ template <class F> void for_each_index(std::size_t count, unsigned workers, F&& 
     if (e) std::rethrow_exception(e);
 }
 
+/// What the page shows beside the animation: the pose files' names, N,
+/// the frame range and rate, the keys' frames.
+page_facts facts_of(const motion_plan& plan, const output_spec& spec) {
+  page_facts f;
+  for (const plan_key& k : plan.keys()) {
+    f.title += (f.title.empty() ? "" : " \xe2\x86\x92 ") + std::filesystem::u8path(k.path).filename().u8string();
+    f.keys.push_back(k.frame);
+  }
+  f.frames = spec.frames;
+  f.first = spec.first;
+  f.last = spec.last;
+  f.fps = spec.fps;
+  return f;
+}
+
+/// Output 0 made by `encode` (an animated glTF): as it is or, for a page,
+/// its GLB streamed as base64 into the page.
+void write_glb_or_page(const motion_plan& plan, const output_spec& spec, output_set& outputs,
+                       const std::function<void(const byte_sink&)>& encode) {
+  outputs.write_with(0, [&](const byte_sink& put) {
+    if (!spec.page) return encode(put);
+    const page_around page = viewer_page_around(facts_of(plan, spec));
+    put(page.before);
+    base64_stream text(put);
+    encode([&text](std::string_view bytes) { text.write(bytes); });
+    text.finish();
+    put(page.after);
+  });
+}
+
 /// START's glTF document, its mesh nodes moved with their bodies (the
 /// tracks made on every core: 740,000 poses for 4,096 parts in 180 frames).
 void write_scene_animation(const motion_plan& plan, const scene_data& start, const std::string& start_path,
@@ -93,7 +125,7 @@ void write_scene_animation(const motion_plan& plan, const scene_data& start, con
       track(motion.motions[std::size_t(plan.parts()[p].node)], [&](long k) { return plan.pose(b, k); });
     });
   }
-  outputs.write_with(0, [&](const byte_sink& put) {
+  write_glb_or_page(plan, spec, outputs, [&](const byte_sink& put) {
     encode_gltf_scene(put, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
   });
   if (events.stop && events.stop()) throw interrupted_error("interrupted");
@@ -103,7 +135,7 @@ void write_animation(const motion_plan& plan, const mesh& start, const output_sp
                      const write_events& events) {
   std::vector<animated_node> nodes;
   for (std::size_t b = 0; b < plan.bodies().size(); ++b) nodes.push_back(body_node(plan, start, b, spec));
-  outputs.write_with(0, [&](const byte_sink& put) {
+  write_glb_or_page(plan, spec, outputs, [&](const byte_sink& put) {
     encode_gltf_animation(put, spec.format == mesh_format::glb, spec.path, nodes);
   });
   if (events.stop && events.stop()) throw interrupted_error("interrupted");
@@ -216,15 +248,22 @@ class sequence_writer {
 output_spec make_output_spec(const std::string& path) {
   output_spec spec;
   spec.path = path;
-  const auto format = format_of(path);
+  auto format = format_of(path);
   try {
     spec.pattern = parse_pattern(path);
   } catch (const std::invalid_argument& e) {
     throw usage_error(std::string("-o ") + e.what());
   }
+  if (!format && is_page(path)) {
+    if (spec.pattern)
+      throw usage_error("-o '" + path + "': an HTML page holds the whole animation, so it takes no frame pattern " +
+                        "(write anim.html)");
+    spec.page = true;
+    format = mesh_format::glb;
+  }
   if (!format)
     throw usage_error("-o '" + path + "': unsupported output extension (use .obj .ply .off .stl .glb with a " +
-                      "frame pattern such as frames/frame_%04d.obj, or anim.glb / anim.gltf)");
+                      "frame pattern such as frames/frame_%04d.obj, or anim.glb / anim.gltf / anim.html)");
   spec.format = *format;
   if (!spec.pattern && !is_gltf(*format))
     throw usage_error("-o '" + path + "': a " + name_of(*format) + " output needs a frame pattern such as frames/frame_%04d" +

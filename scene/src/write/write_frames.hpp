@@ -28,6 +28,10 @@ struct output_spec {
   std::string path;                      ///< -o as given
   mesh_format format = mesh_format::obj;
   std::optional<frame_pattern> pattern;  ///< nothing: one animated glTF
+  /// -o anim.html: the animated GLB (format glb) inside the viewer's page
+  /// (posetween/scene/viewer.hpp), byte for byte what -o anim.glb writes.
+  bool page = false;
+  long frames = 0;                       ///< N of the job, for the page's t
   long first = 0, last = 0;              ///< the frame range, both included
   long start_number = 0;
   double fps = 24;
@@ -47,7 +51,8 @@ struct write_events {
 };
 
 /// The spec of `-o path`; throws usage_error for an unsupported extension,
-/// a malformed pattern, or a mesh format without a pattern.
+/// a malformed pattern, a mesh format without a pattern, or a page (.html)
+/// with one.
 output_spec make_output_spec(const std::string& path);
 
 /// The final paths, in frame order (one path for an animated glTF).
@@ -60,7 +65,8 @@ bool writes_start_document(const std::vector<part>& parts, const scene_data& sta
 /// Writes every output of `spec` into `outputs` (not yet committed).
 /// An animated glTF of a glTF scene of several parts is START's own
 /// document plus the animation (encode_gltf_scene.hpp); any other is built
-/// afresh, one node per rigid body (encode_gltf.hpp).
+/// afresh, one node per rigid body (encode_gltf.hpp). A page holds that
+/// glTF's GLB as base64, streamed into it as it is made.
 void write_frames(const motion_plan& plan, const scene_data& start, const std::string& start_path, const output_spec& spec,
                   output_set& outputs, const write_events& events);
 /// The same, stopped by a flag.

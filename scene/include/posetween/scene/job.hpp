@@ -31,7 +31,7 @@ namespace posetween::scene {
 /// and --symmetry from matching_settings.
 struct job : motion_settings, matching_settings {
   std::vector<std::string> inputs;  ///< P0 P1 [P2 ...]: START first
-  std::string output;               ///< -o: a frame pattern (frames/f_%04d.obj) or anim.glb / anim.gltf
+  std::string output;               ///< -o: a frame pattern (frames/f_%04d.obj), anim.glb / anim.gltf, or anim.html (the GLB in the viewer's page)
   double fps = 24;                  ///< --fps: frame k of an animated glTF is at k / fps seconds
   long start_number = 0;            ///< --start-number: the file number of frame 0
   std::optional<std::pair<long, long>> frame_range;  ///< --frame-range A:B (both included); nothing: every frame
