@@ -20,13 +20,14 @@ find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geome
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-# The viewer's page and script (viewer/: the script bundled from npm's
+# The viewer's page, script and Draco decoder (viewer/: bundled from npm's
 # three.js by viewer/build.sh, committed), compiled in as data so that
 # -o anim.html needs no file beside tween_cli.
-set(_pt_viewer_files ${PROJECT_SOURCE_DIR}/viewer/src/page.html ${PROJECT_SOURCE_DIR}/viewer/dist/viewer.min.js)
+set(_pt_viewer_files ${PROJECT_SOURCE_DIR}/viewer/src/page.html ${PROJECT_SOURCE_DIR}/viewer/dist/viewer.min.js
+                     ${PROJECT_SOURCE_DIR}/viewer/dist/draco.b64)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
-          "-DNAMES=viewer_page_html|viewer_script" "-DFILES=${PROJECT_SOURCE_DIR}/viewer/src/page.html|${PROJECT_SOURCE_DIR}/viewer/dist/viewer.min.js"
+          "-DNAMES=viewer_page_html|viewer_script|viewer_draco" "-DFILES=${PROJECT_SOURCE_DIR}/viewer/src/page.html|${PROJECT_SOURCE_DIR}/viewer/dist/viewer.min.js|${PROJECT_SOURCE_DIR}/viewer/dist/draco.b64"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${_pt_viewer_files} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the viewer's page and script"

@@ -18,10 +18,11 @@ cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DPOSETWEEN_WERROR=ON -DPO
       -DCMAKE_CXX_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san"
 cmake --build build/sanitize -j "$jobs"
 # The consumer projects build posetween afresh without the flags, and the
-# render tests run Blender: both run once above, not again here; Mono cannot
-# load an ASan-instrumented library (the C# test, label dotnet).
+# render tests run Blender and the browser tests Chromium: both run once
+# above, not again here (the viewer's errors, label cli, do run here); Mono
+# cannot load an ASan-instrumented library (the C# test, label dotnet).
 ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" \
-      -LE "consumer|render|dotnet"
+      -LE "consumer|render|dotnet|browser"
 
 # The Python package (scripts/python-env.sh: one wheel, two environments),
 # its tests against tween_cli's own output and scipy, and its stubs.

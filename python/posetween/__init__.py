@@ -12,6 +12,7 @@ The pipeline (tween_cli's, through the same C++ library):
     Plan        the motion through K poses of one mesh, asked at any time (vertices, body poses)
     animate     every frame of the motion through K poses of one mesh, as an array
     tween       the whole tween_cli job on files: writes the same bytes, returns its report
+    view        a page that plays a result (anim.html, a GLB or tween's report), inline in Jupyter
 
 Conventions: quaternions are Hamilton, unit, x, y, z, w (scipy's order); 4x4 matrices
 act on column vectors, m[:3, :3] the rotation and m[:3, 3] the translation.
@@ -19,6 +20,8 @@ Errors: Error (base), UsageError and InputError (also ValueError), OutputError (
 OSError); warnings are PosetweenWarning.
 """
 
+import html as _html
+import os
 from typing import Any, Callable, Dict, Optional, Sequence, Tuple, Union
 
 from . import _core
@@ -42,7 +45,7 @@ __version__: str = _core.__version__
 
 __all__ = [
     "Error", "UsageError", "InputError", "OutputError", "PosetweenWarning", "FitResult", "Path", "Plan",
-    "fit_rigid", "slerp", "interpolate", "match", "read", "animate", "tween", "__version__",
+    "fit_rigid", "slerp", "interpolate", "match", "read", "animate", "tween", "view", "View", "__version__",
 ]
 
 
@@ -103,3 +106,74 @@ def tween(
     if isinstance(inputs, (str, bytes)):
         raise UsageError("inputs: give a list of pose files, not one string")
     return _core._tween([str(p) for p in inputs], str(output), int(frames), options, verbose, progress)
+
+
+class View:
+    """A page that plays an animation (what tween_cli -o anim.html writes): shown inline
+    by Jupyter (an iframe whose srcdoc is the page, so that several views in one notebook
+    never share a script), saved with .save(path). .html is the page's text."""
+
+    def __init__(self, page: str, height: int = 480) -> None:
+        self.html = page
+        self.height = int(height)
+
+    def _repr_html_(self) -> str:
+        return ('<iframe srcdoc="%s" style="width: 100%%; height: %dpx; border: 1px solid #cfd4dc" '
+                'sandbox="allow-scripts" title="posetween viewer"></iframe>' % (_html.escape(self.html), self.height))
+
+    def save(self, path: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the page (UTF-8), whole or not at all."""
+        path = os.fspath(path)
+        temp = path + ".posetween-partial"
+        try:
+            with open(temp, "w", encoding="utf-8", newline="") as f:
+                f.write(self.html)
+            os.replace(temp, path)
+        except OSError as e:
+            if os.path.exists(temp):
+                os.remove(temp)
+            raise OutputError("%s: cannot write the page (%s)" % (path, e.strerror or e)) from e
+
+    def __repr__(self) -> str:
+        return "<posetween.View: a page of %d bytes>" % len(self.html.encode("utf-8"))
+
+
+def view(source: Union[str, "os.PathLike[str]", Dict[str, Any]], *, height: int = 480) -> View:
+    """A View of an animation, to show in a notebook or save as one offline page.
+
+    source: a page tween_cli (or tween(..., "anim.html")) wrote; an animated GLB (the page
+        is made around it: the frames and their rate from its animation, its ends as keys);
+        or the report tween() returns for an .html or .glb output (the job's frames and
+        keys are taken from it).
+    height: the inline frame's height in a notebook, in pixels.
+    Raises InputError for a file that is missing or not an .html page or a GLB, UsageError
+    for a report without such an output.
+    """
+    facts: Dict[str, Any] = {"frames": 0, "first": 0, "last": 0, "keys": []}
+    if isinstance(source, dict):
+        outputs = [o for o in source.get("outputs", []) if str(o).lower().endswith((".html", ".htm", ".glb"))]
+        if len(outputs) != 1:
+            raise UsageError("view: the report has no .html or .glb output to show (outputs: %s)"
+                             % ", ".join(map(str, source.get("outputs", []))))
+        path = str(outputs[0])
+        first, last = source.get("frame_range", [0, int(source.get("frames", 1)) - 1])
+        facts = {"frames": int(source.get("frames", 0)), "first": int(first), "last": int(last),
+                 "keys": [int(k["frame"]) for k in source.get("keys", [])]}
+    else:
+        path = os.fspath(source)
+    lower = path.lower()
+    try:
+        if lower.endswith((".html", ".htm")):
+            with open(path, encoding="utf-8") as f:
+                return View(f.read(), height)
+        if not lower.endswith(".glb"):
+            raise InputError("%s: view shows an .html page or a .glb (a .gltf may name files a page cannot load)" % path)
+        with open(path, "rb") as f:
+            glb = f.read()
+    except OSError as e:
+        raise InputError("%s: cannot read it (%s)" % (path, e.strerror or e)) from e
+    if glb[:4] != b"glTF":
+        raise InputError("%s: not a GLB (no 'glTF' header)" % path)
+    page = _core._viewer_page(glb, os.path.basename(path), facts["frames"], facts["first"], facts["last"], 0.0,
+                              facts["keys"])
+    return View(page.decode("utf-8"), height)

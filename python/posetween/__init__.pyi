@@ -1,4 +1,5 @@
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
+import os
 
 import numpy as np
 import numpy.typing as npt
@@ -119,3 +120,10 @@ def tween(inputs: Sequence[str], output: str, *, frames: int, motion: str = "dec
           ease: str = "linear", turns: Optional[Sequence[int]] = None, parts: str = "auto",
           match_parts: str = "auto", match: str = "auto", symmetry: str = "error", end_condition: str = "chord",
           verbose: bool = False, progress: Optional[Callable[[int, int], Any]] = None) -> Dict[str, Any]: ...
+class View:
+    html: str
+    height: int
+    def __init__(self, page: str, height: int = 480) -> None: ...
+    def _repr_html_(self) -> str: ...
+    def save(self, path: Union[str, "os.PathLike[str]"]) -> None: ...
+def view(source: Union[str, "os.PathLike[str]", Dict[str, Any]], *, height: int = 480) -> View: ...

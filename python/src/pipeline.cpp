@@ -440,6 +440,14 @@ The other keywords as Plan's. Vertices are START's (scenes[0]) order.)")
 void bind_tween(py::module_& m) {
   m.def("_tween", &tween, py::arg("inputs"), py::arg("output"), py::arg("frames"), py::arg("options"),
         py::arg("verbose"), py::arg("progress"));
+  // posetween.view of a GLB: the page tween_cli -o anim.html writes, around
+  // any GLB (frames = 0: the page takes the frames from the GLB's animation).
+  m.def("_viewer_page", [](const py::bytes& glb, const std::string& title, long frames, long first, long last,
+                           double fps, const std::vector<long>& keys) {
+    ps::page_facts f{title, frames, first, last, fps, keys};
+    return py::bytes(ps::viewer_page(std::string_view(glb), f));
+  }, py::arg("glb"), py::arg("title"), py::arg("frames"), py::arg("first"), py::arg("last"), py::arg("fps"),
+     py::arg("keys"));
 }
 
 }  // namespace ptpy

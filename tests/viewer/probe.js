@@ -4,10 +4,12 @@
 // (window.posetween) and its controls, and prints what it saw as JSON.
 //   node probe.js PAGE.html STEPS.json   (STEPS: [{"do": "setT", "t": 0.5}, ...])
 // Steps: setT {t, positions?, matrices?}, setFrame {frame, ...}, state,
-// clickKey {index}, press {key}, wait {ms}, pixels {w, h},
+// clickKey {index}, clickPlay, slider {x}, hover {node}, press {key},
+// wait {ms}, pixels {w, h}, environment,
 // screenshot {path} (the canvas alone), fps {ms}.
-// Every request beyond the page itself, every console error and page
-// error is reported (the page must make none).
+// Every request beyond the page itself (requests; blob: and data: URLs,
+// which stay in the page's memory, apart as memoryRequests), every console
+// error and page error is reported (the page must make none).
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -40,6 +42,12 @@ async function run(step, page) {
       await page.mouse.click(box.x + 7 + (box.width - 14) * step.x, box.y + box.height / 2);
       return snapshot(page, step);
     }
+    case 'hover': {  // the pointer over node `node`; what the tip then says
+      const [x, y] = await page.evaluate((n) => window.posetween.screenOf(n), step.node);
+      await page.mouse.move(x, y);
+      await page.waitForTimeout(200);
+      return { tip: await page.evaluate(() => { const t = document.getElementById('pt-tip'); return t.hidden ? null : t.textContent; }) };
+    }
     case 'press': await page.keyboard.press(step.key); return snapshot(page, step);
     case 'wait': await page.waitForTimeout(step.ms); return snapshot(page, step);
     case 'pixels': return { pixels: await page.evaluate(([w, h]) => window.posetween.pixels(w, h), [step.w, step.h]) };
@@ -62,11 +70,14 @@ async function main() {
   const [pagePath, stepsPath] = process.argv.slice(2);
   const steps = JSON.parse(fs.readFileSync(stepsPath, 'utf8'));
   const url = 'file://' + path.resolve(pagePath);
-  const report = { requests: [], consoleErrors: [], pageErrors: [], results: [] };
+  const report = { requests: [], memoryRequests: [], consoleErrors: [], pageErrors: [], results: [] };
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS, headless: true });
   try {
     const page = await browser.newPage({ viewport: { width: 960, height: 640 } });
-    page.on('request', (r) => { if (r.url() !== url) report.requests.push(r.url()); });
+    page.on('request', (r) => {
+      if (/^(blob|data):/.test(r.url())) report.memoryRequests.push(r.url().slice(0, 64));
+      else if (r.url() !== url) report.requests.push(r.url());
+    });
     page.on('console', (m) => { if (m.type() === 'error') report.consoleErrors.push(m.text()); });
     page.on('pageerror', (e) => report.pageErrors.push(String(e)));
     const t0 = Date.now();

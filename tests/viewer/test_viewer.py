@@ -161,11 +161,69 @@ class poses(case):
         for name, moved in (("s.gltf", False), ("e.gltf", True)):
             mf.write_gltf_scene(self.path(name), nodes(moved), [2], [(v, f, None, None), (hv, hf, None, None)])
         page = self.page_and_frames([self.path("s.gltf"), self.path("e.gltf")], 9, "--frame-range", "2:8")
-        r, _ = self.assert_poses(page, [2, 4, 8], [{"do": "info"}])
+        r, _ = self.assert_poses(page, [2, 4, 8], [{"do": "info"}, {"do": "hover", "node": 1}])
         info = r["results"][3]
+        self.assertEqual(r["results"][4]["tip"], "hand <b>&</b>")  # the part's name under the pointer, as text
         self.assertEqual(info["names"], ["arm", "hand <b>&</b>", "group"])  # the document's names, not three.js's
         self.assertEqual([info["job"]["first"], info["job"]["last"], info["job"]["frames"]], [2, 8, 9])
         self.assertEqual(info["keyMarks"], 1, "only END's key is in the frames 2:8")
+        # The page around a GLB alone (posetween.view of a .glb) takes the
+        # frames and their rate from the animation's key times.
+        _, text = embedded_glb(page)
+        alone = self.path("alone.html")
+        with open(alone, "w", encoding="utf-8") as f:
+            f.write(re.sub(r'(id="posetween-meta">)[^<]*(</script>)', r'\1{"title": "alone"}\2', text))
+        job = self.probe(alone, [{"do": "info"}])["results"][0]["job"]
+        self.assertEqual(job, {"fps": 24, "first": 2, "last": 8, "frames": 9, "keys": [8], "title": "alone"})
+
+    def test_draco_start_with_an_external_buffer(self):
+        """Debian's Draco-compressed 2CylinderEngine.gltf, whose buffer is a
+        file beside it: the page holds the buffer and three.js's decoder."""
+        src = os.path.dirname(os.environ["ENGINE_DRACO"])
+        for f in os.listdir(src):
+            shutil.copy(os.path.join(src, f), self.path(f))
+        start = self.path(os.path.basename(os.environ["ENGINE_DRACO"]))
+        doc = json.load(open(start))
+        for i, n in enumerate(doc["nodes"]):
+            if "mesh" in n and "matrix" in n:
+                n["matrix"][12:15] = [n["matrix"][12] + 40 * (i % 3), n["matrix"][13] + 25 * (i % 4), n["matrix"][14]]
+        end = self.path("moved.gltf")
+        json.dump(doc, open(end, "w"))
+        page = self.path("anim.html")
+        self.ok(start, end, "-n", 5, "-o", page)
+        glb, text = embedded_glb(page)
+        self.assertIn('id="posetween-draco-wasm"', text)
+        self.assertEqual([b.get("uri") for b in json.loads(glb[20:20 + int.from_bytes(glb[12:16], "little")])["buffers"]], [None])
+        self.ok(start, end, "-n", 5, "-o", self.path("f", "f%04d.obj"), "--precision", 17)
+        r, _ = self.assert_poses(page, [0, 2, 4])
+        self.assertTrue(any(u.startswith("blob:") for u in r["memoryRequests"]))  # the decoder's worker
+
+    def test_textures_beside_a_gltf_go_into_the_page(self):
+        v, f = mf.box((1, 2, 0.5))
+        uv = np.tile([[0, 0], [1, 0], [1, 1], [0, 1]], (6, 1))
+        png = png_of([[(200, 120, 40, 255), (90, 60, 20, 255)], [(90, 60, 20, 255), (200, 120, 40, 255)]])
+        os.makedirs(self.path("in", "tex dir"))
+        open(self.path("in", "tex dir", "wood.png"), "wb").write(png)
+        mats = [{"name": "wood", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+        nodes = lambda x: [{"name": "a", "mesh": 0, "translation": [x, 0, 0]}, {"name": "b", "mesh": 1}]  # noqa: E731
+        for name, x in (("s.gltf", 0), ("e.gltf", 3)):
+            mf.write_gltf_scene(self.path("in", name), nodes(x), [0, 1], [(v, f, 0, uv), (v + [0, 3, 0], f, 0, uv)],
+                                materials=mats, images=[{"uri": "tex%20dir/wood.png"}],
+                                textures=[{"source": 0, "sampler": 0}])
+        page = self.path("out", "anim.html")
+        self.ok(self.path("in", "s.gltf"), self.path("in", "e.gltf"), "-n", 3, "-o", page)
+        glb, _ = embedded_glb(page)
+        doc = json.loads(glb[20:20 + int.from_bytes(glb[12:16], "little")])
+        self.assertEqual(doc["images"], [{"bufferView": doc["images"][0]["bufferView"], "mimeType": "image/png"}])
+        view = doc["bufferViews"][doc["images"][0]["bufferView"]]
+        bin_start = 20 + int.from_bytes(glb[12:16], "little") + 8
+        self.assertEqual(glb[bin_start + view.get("byteOffset", 0):][:view["byteLength"]], png)
+        r = self.probe(page, [{"do": "setT", "t": 1, "matrices": True}])
+        self.assertAlmostEqual(r["results"][0]["matrices"][0][0][3], 3, delta=1e-6)  # node a at its END x (float keys)
+        # -o anim.glb still names the file (relocated), as before.
+        self.ok(self.path("in", "s.gltf"), self.path("in", "e.gltf"), "-n", 3, "-o", self.path("out", "anim.glb"))
+        doc, _ = mf.read_glb(self.path("out", "anim.glb"))
+        self.assertEqual(doc["images"], [{"uri": "../in/tex%20dir/wood.png"}])
 
     def test_exploded_engine(self):
         engine = os.environ["ENGINE"]
@@ -283,6 +341,18 @@ class bundle(unittest.TestCase):
     def test_the_committed_bundle_is_what_the_lock_file_makes(self):
         p = subprocess.run(["bash", os.environ["VIEWER_BUILD"], "--check"], capture_output=True, text=True, timeout=300)
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+
+
+def png_of(rows):
+    """A PNG (RGBA, 8 bits) of rows of (r, g, b, a) pixels."""
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    raw = b"".join(b"\0" + bytes(c for px in row for c in px) for row in rows)
+    head = struct.pack(">IIBBBBB", len(rows[0]), len(rows), 8, 6, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", head) + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
 
 
 def screenshot_path(name):

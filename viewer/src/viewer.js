@@ -11,6 +11,7 @@
 
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { DRACOLoader } from 'three/examples/jsm/loaders/DRACOLoader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 
@@ -31,7 +32,8 @@ window.addEventListener('unhandledrejection', (e) => fail(e.reason && e.reason.m
 /// .glb), derived from the animation's own key times.
 function jobFacts(meta, clip) {
   const times = clip ? clip.tracks.reduce((a, tr) => (tr.times.length > a.length ? tr.times : a), []) : [];
-  const fps = meta.fps || (times.length > 1 ? (times.length - 1) / (times[times.length - 1] - times[0]) : 24);
+  const rate = times.length > 1 ? (times.length - 1) / (times[times.length - 1] - times[0]) : 24;
+  const fps = meta.fps || Math.round(rate * 1e3) / 1e3;  // float32 key times: 23.999999
   const first = meta.first !== undefined ? meta.first : Math.round((times[0] || 0) * fps);
   const last = meta.last !== undefined ? meta.last : Math.round((times[times.length - 1] || 0) * fps);
   const frames = meta.frames || last + 1;
@@ -44,6 +46,17 @@ function decodeBase64(text) {
   const bytes = new Uint8Array(s.length);
   for (let i = 0; i < s.length; ++i) bytes[i] = s.charCodeAt(i);
   return bytes.buffer;
+}
+
+/// three.js's Draco decoder from the page itself (#posetween-draco-js and
+/// -wasm, which tween_cli puts only in pages whose GLB needs them), never
+/// fetched.
+class EmbeddedDracoLoader extends DRACOLoader {
+  _loadLibrary(url, responseType) {
+    const id = /\.wasm$/.test(url) ? 'posetween-draco-wasm' : 'posetween-draco-js';
+    const bytes = decodeBase64(document.getElementById(id).textContent);
+    return Promise.resolve(responseType === 'text' ? new TextDecoder().decode(bytes) : bytes);
+  }
 }
 
 /// A GLTFLoader plugin that names every unnamed node ("posetween node 7")
@@ -85,15 +98,15 @@ function nodesOf(gltf, documentNames) {
 function setUpLights(scene, renderer, gltf, requestRender) {
   const lights = ((gltf.parser.json.extensions || {}).KHR_lights_punctual || {}).lights || [];
   if (lights.length > 0) return 'the document\'s ' + lights.length + ' light' + (lights.length > 1 ? 's' : '');
-  const sun = new THREE.DirectionalLight(0xffffff, 2.0);
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(3, 5, 4);
   scene.add(sun, sun.target);
-  scene.add(new THREE.HemisphereLight(0xf0f4ff, 0x5a6270, 1.2));
+  scene.add(new THREE.HemisphereLight(0xf0f4ff, 0x5a6270, 0.9));
   hook.environmentReady = false;
   setTimeout(() => {
     const pmrem = new THREE.PMREMGenerator(renderer);
     scene.environment = pmrem.fromScene(new RoomEnvironment(), 0.04, 0.1, 100, { size: 128 }).texture;
-    scene.environmentIntensity = 0.6;
+    scene.environmentIntensity = 0.5;
     pmrem.dispose();
     hook.environmentReady = true;
     requestRender();
@@ -381,6 +394,17 @@ function exposeHook(v, controls) {
       return Array.from(g.getImageData(0, 0, w, h).data);
     },
     bounds: () => ({ min: v.bounds.min.toArray(), max: v.bounds.max.toArray() }),
+    /// Where node n's first vertex is drawn, in page pixels (for a hover test).
+    screenOf: (n) => {
+      const o = v.nodes.objects[n];
+      let mesh = null;
+      if (o) o.traverse((c) => { if (!mesh && c.isMesh) mesh = c; });
+      if (!mesh) return null;
+      const box = new THREE.Box3().setFromObject(mesh, true);
+      const c = box.getCenter(new THREE.Vector3()).project(v.camera);
+      const r = v.canvas.getBoundingClientRect();
+      return [r.left + ((c.x + 1) / 2) * r.width, r.top + ((1 - c.y) / 2) * r.height];
+    },
     /// Frames rendered per second while playing for `ms` milliseconds.
     measureFps: (ms) => new Promise((resolve) => {
       const n0 = v.frameCount, t0 = performance.now();
@@ -392,6 +416,33 @@ function exposeHook(v, controls) {
 }
 const loopBox = () => document.getElementById('pt-loop');
 
+/// The viewer of a parsed glTF, its controls and the render loop.
+function show(gltf, meta, documentNames) {
+  const v = new Viewer(gltf, meta, documentNames);
+  mark('viewer');
+  const controls = wireControls(v);
+  wireHover(v);
+  exposeHook(v, controls);
+  const parts = (gltf.parser.json.nodes || []).filter((n) => n.mesh !== undefined).length;
+  document.getElementById('pt-info').textContent = parts + ' part' + (parts === 1 ? '' : 's') + ', frames ' + v.job.first +
+    ' to ' + v.job.last + ' at ' + v.job.fps + ' fps, ' + v.lightNote + (v.clip ? '' : ', no animation');
+  v.resize();
+  mark('resized');
+  v.frameCamera();
+  mark('framed');
+  window.addEventListener('resize', () => v.resize());
+  const loop = (now) => {
+    v.tick(now);
+    v.hover();
+    if (v.dirty) v.render();
+    requestAnimationFrame(loop);
+  };
+  v.render();
+  mark('rendered');
+  hook.ready = true;
+  requestAnimationFrame(loop);
+}
+
 function start() {
   const metaText = document.getElementById('posetween-meta').textContent;
   const meta = metaText.trim() ? JSON.parse(metaText) : {};
@@ -401,31 +452,16 @@ function start() {
   document.title = (meta.title || 'posetween') + ' - posetween';
   document.getElementById('pt-title').textContent = meta.title || '';
   const documentNames = [];
-  new GLTFLoader().register(namingPlugin(documentNames)).parse(glb, '', (gltf) => {
+  const loader = new GLTFLoader().register(namingPlugin(documentNames));
+  if (document.getElementById('posetween-draco-wasm')) loader.setDRACOLoader(new EmbeddedDracoLoader().setWorkerLimit(1));
+  loader.parse(glb, '', (gltf) => {
     mark('parsed');
-    const v = new Viewer(gltf, meta, documentNames);
-    mark('viewer');
-    const controls = wireControls(v);
-    wireHover(v);
-    exposeHook(v, controls);
-    const parts = v.nodes.objects.filter((o) => o && o.isMesh !== undefined).length;
-    document.getElementById('pt-info').textContent = parts + ' node' + (parts === 1 ? '' : 's') + ', frames ' + v.job.first +
-      ' to ' + v.job.last + ' at ' + v.job.fps + ' fps, ' + v.lightNote + (v.clip ? '' : ', no animation');
-    v.resize();
-    mark('resized');
-    v.frameCamera();
-    mark('framed');
-    window.addEventListener('resize', () => v.resize());
-    const loop = (now) => {
-      v.tick(now);
-      v.hover();
-      if (v.dirty) v.render();
-      requestAnimationFrame(loop);
-    };
-    v.render();
-    mark('rendered');
-    hook.ready = true;
-    requestAnimationFrame(loop);
+    try {
+      show(gltf, meta, documentNames);
+    } catch (e) {
+      const why = e && e.message ? e.message : String(e);
+      fail(/WebGL/i.test(why) ? 'this browser cannot draw WebGL 2 here (' + why + ')' : why);
+    }
   }, (e) => fail('the embedded glTF: ' + (e && e.message ? e.message : e)));
 }
 

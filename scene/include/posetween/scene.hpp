@@ -9,6 +9,7 @@
 //   match.hpp   vertex correspondence by geometry, for meshes in memory
 //   options.hpp tween_cli's option values parsed from text and named
 //   types.hpp   meshes, parts, scenes
+//   viewer.hpp  the HTML page that plays an animated GLB (-o anim.html)
 //   errors.hpp  the family of failures, with their exit statuses
 //   interrupts.hpp  SIGINT/SIGTERM for a whole process (what tween_cli uses)
 
@@ -19,3 +20,4 @@
 #include <posetween/scene/plan.hpp>
 #include <posetween/scene/read.hpp>
 #include <posetween/scene/types.hpp>
+#include <posetween/scene/viewer.hpp>

@@ -1,7 +1,9 @@
 #include "write/encode_gltf_scene.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -158,23 +160,56 @@ std::string unbase64(const std::string& in) {
   return out;
 }
 
-/// For a GLB: START's BIN chunk and its data-URI buffers, one after the
-/// other, as the new BIN chunk (buffer 0); external buffers keep their
-/// URIs. The buffer views are renumbered and shifted to match.
-std::string pack_into_bin(json& doc, const document& d, const std::string& path) {
+/// A URI of START that names a file beside it (relative, not data:, no
+/// scheme).
+bool names_a_file(const std::string& uri) {
+  return !uri.empty() && uri.rfind("data:", 0) != 0 && uri.find("://") == std::string::npos && uri[0] != '/';
+}
+
+/// The bytes of the file that START's relative URI names (percent escapes
+/// decoded), for a self-contained output.
+std::string file_of(const std::string& uri, const fs::path& start_dir, const std::string& start_path) {
+  std::string name;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      name += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      name += uri[i];
+    }
+  }
+  std::ifstream in(start_dir / fs::u8path(name), std::ios::binary);
+  std::stringstream bytes;
+  if (in) bytes << in.rdbuf();
+  if (!in || in.bad()) fail(start_path, "cannot read '" + uri + "', which it names, to put it in a self-contained file");
+  return bytes.str();
+}
+
+/// For a GLB: START's BIN chunk and its data-URI buffers (with `embed_from`,
+/// the files its buffers name too), one after the other, as the new BIN
+/// chunk (buffer 0); other buffers keep their URIs. The buffer views are
+/// renumbered and shifted to match.
+std::string pack_into_bin(json& doc, const document& d, const std::string& path, const fs::path* embed_from) {
   std::string bin;
   json buffers = json::array({json::object()});
   std::vector<std::pair<int, std::size_t>> where;  // old buffer -> (new buffer, offset)
   for (const auto& b : doc["buffers"]) {
     const std::string uri = b.is_object() && b.contains("uri") && b["uri"].is_string() ? b["uri"].get<std::string>() : "";
     const bool data_uri = uri.rfind("data:", 0) == 0;
-    if (uri.empty() || data_uri) {
+    const bool file = embed_from && names_a_file(uri);
+    if (uri.empty() || data_uri || file) {
       while (bin.size() % 4) bin.push_back('\0');
       where.emplace_back(0, bin.size());
       if (data_uri) {
         const auto comma = uri.find(',');
         if (comma == std::string::npos) fail(path, "a buffer's data URI has no data");
         bin += unbase64(uri.substr(comma + 1));
+      } else if (file) {
+        std::string bytes = file_of(uri, *embed_from, path);
+        if (b.contains("byteLength") && b["byteLength"].is_number_unsigned() && bytes.size() > b["byteLength"].get<std::size_t>())
+          bytes.resize(b["byteLength"].get<std::size_t>());
+        bin += bytes;
       } else {
         bin += d.bin;
       }
@@ -305,13 +340,41 @@ std::vector<trs_track> trs_tracks(const std::vector<scene_node>& nodes, const sc
   return out;
 }
 
+/// The MIME type glTF needs for an image in a buffer view, from its first
+/// bytes (PNG, JPEG, WebP, KTX2).
+const char* image_type(const std::string& b) {
+  if (b.rfind("\x89PNG", 0) == 0) return "image/png";
+  if (b.rfind("\xFF\xD8\xFF", 0) == 0) return "image/jpeg";
+  if (b.size() >= 12 && b.rfind("RIFF", 0) == 0 && b.compare(8, 4, "WEBP") == 0) return "image/webp";
+  if (b.rfind("\xABKTX 20\xBB", 0) == 0) return "image/ktx2";
+  return nullptr;
+}
+
+/// The images START names as files, moved into buffer views.
+void embed_images(json& doc, appender& add, const fs::path& start_dir, const std::string& start_path) {
+  if (!doc.contains("images") || !doc["images"].is_array()) return;
+  for (auto& image : doc["images"]) {
+    if (!image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
+    const std::string uri = image["uri"].get<std::string>();
+    if (!names_a_file(uri)) continue;
+    const std::string bytes = file_of(uri, start_dir, start_path);
+    const char* type = image_type(bytes);
+    if (!type) fail(start_path, "image '" + uri + "' is not PNG, JPEG, WebP or KTX2, so a self-contained file cannot hold it");
+    image.erase("uri");
+    image["bufferView"] = add.view(bytes.data(), bytes.size());
+    image["mimeType"] = type;
+  }
+}
+
 }  // namespace
 
 void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
-                       const scene_motion& motion, const std::string& output_path) {
+                       const scene_motion& motion, const std::string& output_path, bool self_contained) {
+  if (self_contained && !binary) throw std::logic_error("encode_gltf_scene: a self-contained glTF is a GLB");
   document d = load(start_path);
   json& doc = d.doc;
-  relocate_uris(doc, fs::path(start_path).parent_path(), fs::absolute(output_path).parent_path());
+  const fs::path start_dir = fs::path(start_path).parent_path();
+  if (!self_contained) relocate_uris(doc, start_dir, fs::absolute(output_path).parent_path());
   for (const char* key : {"accessors", "bufferViews", "buffers", "animations"})
     if (!doc.contains(key)) doc[key] = json::array();
 
@@ -321,7 +384,7 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   std::string data;
   int buffer = 0;
   if (binary) {
-    data = pack_into_bin(doc, d, start_path);
+    data = pack_into_bin(doc, d, start_path, self_contained ? &start_dir : nullptr);
   } else {
     if (d.has_bin) {  // a GLB's chunk goes into the .gltf as a data URI
       doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(d.bin);
@@ -330,6 +393,7 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
     buffer = int(doc["buffers"].size()) - 1;
   }
   appender add{doc, data, buffer};
+  if (self_contained) embed_images(doc, add, start_dir, start_path);
 
   std::vector<bool> reached;
   const auto local = local_transforms(nodes, motion, reached);

@@ -26,10 +26,13 @@ struct scene_motion {
 
 /// The bytes of START's document (read again from `start_path`) with the
 /// animation added, to `put`, to be written at `output_path` (relative URIs are
-/// rewritten to resolve from there). Throws io_error naming the file; a
-/// node whose motion has no translation-rotation form in its parent's
-/// frame (a parent with non-uniform scale) is an error naming it.
+/// rewritten to resolve from there). `self_contained` (a GLB only, for the
+/// viewer's page): the buffers and images START names as files beside it
+/// are put in the BIN chunk instead, so that the GLB needs no other file.
+/// Throws io_error naming the file; a node whose motion has no
+/// translation-rotation form in its parent's frame (a parent with
+/// non-uniform scale) is an error naming it.
 void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
-                       const scene_motion& motion, const std::string& output_path);
+                       const scene_motion& motion, const std::string& output_path, bool self_contained = false);
 
 }  // namespace posetween::scene

@@ -4,7 +4,7 @@
 
 #include <posetween/scene/viewer.hpp>
 
-#include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +16,7 @@ namespace posetween::scene {
 namespace embedded {
 std::string_view viewer_page_html();
 std::string_view viewer_script();
+std::string_view viewer_draco();
 }  // namespace embedded
 
 namespace {
@@ -61,9 +62,34 @@ void put_in(std::string& page, std::string_view key, std::string_view value) {
   page.replace(at, mark.size(), value);
 }
 
+/// three.js's Draco decoder as two script elements (viewer/build.sh: its
+/// wrapper and its WebAssembly, base64, one a line).
+std::string draco_scripts() {
+  const std::string_view b64 = embedded::viewer_draco();
+  const auto line = b64.find('\n');
+  if (line == std::string_view::npos) throw std::logic_error("viewer page: the Draco decoder is not two lines");
+  const std::string_view js = b64.substr(0, line), wasm = b64.substr(line + 1, b64.find('\n', line + 1) - line - 1);
+  return "<script type=\"application/octet-stream\" id=\"posetween-draco-js\">" + std::string(js) +
+         "</script>\n<script type=\"application/octet-stream\" id=\"posetween-draco-wasm\">" + std::string(wasm) +
+         "</script>\n";
+}
+
 }  // namespace
 
-page_around viewer_page_around(const page_facts& facts) {
+bool glb_uses_draco(std::string_view glb) {
+  if (glb.size() < 20 || glb.substr(0, 4) != "glTF" || glb.substr(16, 4) != "JSON") return false;
+  std::uint32_t length = 0;
+  for (int i = 0; i < 4; ++i) length |= std::uint32_t(static_cast<unsigned char>(glb[12 + std::size_t(i)])) << (8 * i);
+  if (glb.size() - 20 < length) return false;
+  const auto doc = nlohmann::json::parse(glb.substr(20, length), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("extensionsUsed") || !doc["extensionsUsed"].is_array())
+    return false;
+  for (const auto& e : doc["extensionsUsed"])
+    if (e == "KHR_draco_mesh_compression") return true;
+  return false;
+}
+
+page_around viewer_page_around(const page_facts& facts, bool draco) {
   // Each mark is filled in from the page's end backwards, so that a value
   // (a title that reads "{{META}}") is never taken for a mark.
   const std::string page(embedded::viewer_page_html());
@@ -72,6 +98,7 @@ page_around viewer_page_around(const page_facts& facts) {
   if (at == std::string::npos) throw std::logic_error("viewer page: no " + glb);
   page_around a{page.substr(0, at), page.substr(at + glb.size())};
   put_in(a.after, "SCRIPT", embedded::viewer_script());
+  put_in(a.after, "DRACO", draco ? draco_scripts() : std::string());
   put_in(a.before, "META", meta_json(facts));
   put_in(a.before, "TITLE", html_escaped(facts.title.empty() ? "posetween" : facts.title));
   put_in(a.before, "VERSION", posetween::version_string());
@@ -79,7 +106,7 @@ page_around viewer_page_around(const page_facts& facts) {
 }
 
 std::string viewer_page(std::string_view glb, const page_facts& facts) {
-  const page_around a = viewer_page_around(facts);
+  const page_around a = viewer_page_around(facts, glb_uses_draco(glb));
   return a.before + base64(glb) + a.after;
 }
 

@@ -90,17 +90,34 @@ page_facts facts_of(const motion_plan& plan, const output_spec& spec) {
 }
 
 /// Output 0 made by `encode` (an animated glTF): as it is or, for a page,
-/// its GLB streamed as base64 into the page.
+/// its GLB streamed as base64 into the page (its header and JSON, the
+/// first 20 + JSON-length bytes, kept on the way to see whether the page
+/// needs the Draco decoder, which follows the GLB).
 void write_glb_or_page(const motion_plan& plan, const output_spec& spec, output_set& outputs,
                        const std::function<void(const byte_sink&)>& encode) {
   outputs.write_with(0, [&](const byte_sink& put) {
     if (!spec.page) return encode(put);
-    const page_around page = viewer_page_around(facts_of(plan, spec));
-    put(page.before);
+    const page_facts facts = facts_of(plan, spec);
+    put(viewer_page_around(facts, false).before);
     base64_stream text(put);
-    encode([&text](std::string_view bytes) { text.write(bytes); });
+    std::string head;  // the GLB's header and JSON chunk, 20 + its length bytes
+    const auto wanted = [&head] {
+      if (head.size() < 20) return std::size_t(20);
+      std::size_t json = 0;
+      for (std::size_t i = 0; i < 4; ++i) json |= std::size_t(std::uint8_t(head[12 + i])) << (8 * i);
+      return 20 + json;
+    };
+    encode([&](std::string_view bytes) {
+      while (!bytes.empty() && head.size() < wanted()) {
+        const std::size_t take = std::min(bytes.size(), wanted() - head.size());
+        head.append(bytes.substr(0, take));
+        text.write(bytes.substr(0, take));
+        bytes.remove_prefix(take);
+      }
+      text.write(bytes);
+    });
     text.finish();
-    put(page.after);
+    put(viewer_page_around(facts, glb_uses_draco(head)).after);
   });
 }
 
@@ -126,7 +143,7 @@ void write_scene_animation(const motion_plan& plan, const scene_data& start, con
     });
   }
   write_glb_or_page(plan, spec, outputs, [&](const byte_sink& put) {
-    encode_gltf_scene(put, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path);
+    encode_gltf_scene(put, spec.format == mesh_format::glb, start_path, start.nodes, motion, spec.path, spec.page);
   });
   if (events.stop && events.stop()) throw interrupted_error("interrupted");
 }

@@ -25,11 +25,16 @@ struct page_facts {
 };
 
 /// The page's bytes before and after the GLB's base64 (so that a writer
-/// can stream the GLB between them).
+/// can stream the GLB between them); `draco`: with three.js's Draco decoder
+/// (about 330 KB), for a GLB that uses KHR_draco_mesh_compression.
 struct page_around {
   std::string before, after;
 };
-page_around viewer_page_around(const page_facts& facts);
+page_around viewer_page_around(const page_facts& facts, bool draco);
+
+/// Whether a GLB's JSON chunk lists KHR_draco_mesh_compression in
+/// extensionsUsed (false for bytes that are not a whole GLB header and JSON).
+bool glb_uses_draco(std::string_view glb);
 
 /// The whole page around `glb` (a binary glTF's bytes).
 std::string viewer_page(std::string_view glb, const page_facts& facts);
