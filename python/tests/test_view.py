@@ -66,6 +66,33 @@ def test_notebook_frames_and_save(cube, tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["a.html", "saved.html"]
 
 
+def test_two_views_in_one_notebook_page_play_apart(cube, tmp_path):
+    """Two inline views in one host page (as Jupyter puts cell outputs), in Debian's
+    headless Chromium: each frame loads its own page, and a t set in one leaves the
+    other alone. Skipped where the browser or the viewer's npm packages are missing
+    (scripts/install-deps.sh installs them; the tests under tests/viewer require them)."""
+    import shutil
+    import subprocess
+    probe = os.path.join(os.path.dirname(__file__), "..", "..", "tests", "viewer", "probe.js")
+    playwright = os.path.join(os.path.dirname(__file__), "..", "..", "viewer", "node_modules", "playwright-core")
+    if not (shutil.which("chromium") and shutil.which("node") and os.path.isdir(playwright)):
+        pytest.skip("chromium, node or viewer/node_modules missing")
+    a = pt.view(pt.tween(list(cube), str(tmp_path / "a.html"), frames=5))
+    b = pt.view(pt.tween(list(cube), str(tmp_path / "b.glb"), frames=9, key_frames=[0, 8]))
+    host = tmp_path / "notebook.html"
+    host.write_text("<!DOCTYPE html><html><body>%s%s</body></html>" % (a._repr_html_(), b._repr_html_()), encoding="utf-8")
+    steps = tmp_path / "steps.json"
+    steps.write_text(json.dumps([{"do": "frames"}, {"do": "frames", "index": 1, "call": "setT", "arg": 0.5}]))
+    p = subprocess.run(["node", probe, str(host), str(steps)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    assert r["requests"] == [] and r["consoleErrors"] == [] and r["pageErrors"] == []
+    before, after = r["results"][0]["frames"], r["results"][1]["frames"]
+    assert [f["job"]["frames"] for f in before] == [5, 9]
+    assert [f["errors"] for f in after] == [[], []]
+    assert [f["t"] for f in before] == [0, 0] and [f["t"] for f in after] == [0, 0.5]
+
+
 def test_view_errors(cube, tmp_path):
     with pytest.raises(pt.InputError, match="missing.html: cannot read it"):
         pt.view(tmp_path / "missing.html")

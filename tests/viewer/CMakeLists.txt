@@ -15,7 +15,7 @@ foreach(group poses controls errors bundle)
            COMMAND ${POSETWEEN_TEST_PYTHON} -W ignore::ResourceWarning -m unittest -v test_viewer.${group}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(viewer.${group} PROPERTIES LABELS browser TIMEOUT 900 ENVIRONMENT
-    "TWEEN_CLI=$<TARGET_FILE:tween_cli>;PROBE=${CMAKE_CURRENT_SOURCE_DIR}/probe.js;CHROMIUM=${POSETWEEN_CHROMIUM};EXAMPLE_DATA=${PROJECT_SOURCE_DIR}/examples/data;ENGINE=${_pt_engine};ENGINE_DRACO=${_pt_engine_draco};EXPLODE=${PROJECT_SOURCE_DIR}/examples/demos/make_exploded_engine.py;VIEWER_BUILD=${PROJECT_SOURCE_DIR}/viewer/build.sh;SCREENSHOTS=${CMAKE_BINARY_DIR}/viewer-screenshots")
+    "TWEEN_CLI=$<TARGET_FILE:tween_cli>;PROBE=${CMAKE_CURRENT_SOURCE_DIR}/probe.js;CHROMIUM=${POSETWEEN_CHROMIUM};EXAMPLE_DATA=${PROJECT_SOURCE_DIR}/examples/data;ENGINE=${_pt_engine};ENGINE_DRACO=${_pt_engine_draco};EXPLODE=${PROJECT_SOURCE_DIR}/examples/demos/make_exploded_engine.py;SPHERE_DEMO=${PROJECT_SOURCE_DIR}/examples/demos/make_sphere_demo.py;VIEWER_BUILD=${PROJECT_SOURCE_DIR}/viewer/build.sh;SCREENSHOTS=${CMAKE_BINARY_DIR}/viewer-screenshots")
 endforeach()
 set_tests_properties(viewer.errors PROPERTIES LABELS cli)
 # Two browsers at once would share two cores with SwiftShader.

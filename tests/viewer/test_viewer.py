@@ -57,11 +57,12 @@ class case(unittest.TestCase):
         self.assertEqual(rc, 0, err)
         return out, err
 
-    def probe(self, page, steps):
+    def probe(self, page, steps, hash=None):
         """probe.js on `page`; fails on any request, console or page error."""
         with open(self.path("steps.json"), "w") as f:
             json.dump(steps, f)
-        p = subprocess.run(["node", PROBE, page, self.path("steps.json")], capture_output=True, text=True, timeout=600)
+        p = subprocess.run(["node", PROBE, page, self.path("steps.json")] + ([hash] if hash else []), capture_output=True,
+                           text=True, timeout=600)
         self.assertEqual(p.returncode, 0, p.stderr)
         r = json.loads(p.stdout)
         self.assertEqual(r["requests"], [], "the page asked for something beyond itself")
@@ -136,17 +137,22 @@ class poses(case):
 
     def test_three_keys_smooth_eased(self):
         v, _, faces = torus_like()
-        poses = [v, Rotation.from_rotvec([0.4, 1.1, -0.2]).apply(v) + [2, 0.5, -1],
-                 Rotation.from_rotvec([-0.9, 0.3, 1.7]).apply(v) + [4, -1, 0.5]]
+        # Noise at the keys (below the tolerance): the GLB carries it as
+        # morph targets, which the page must blend as tween_cli's frames do.
+        noise = np.random.default_rng(7).normal(scale=2e-4, size=(2,) + v.shape)
+        poses = [v, Rotation.from_rotvec([0.4, 1.1, -0.2]).apply(v + noise[0]) + [2, 0.5, -1],
+                 Rotation.from_rotvec([-0.9, 0.3, 1.7]).apply(v + noise[1]) + [4, -1, 0.5]]
         names = []
         for i, p in enumerate(poses):
             names.append(self.path("k%d.obj" % i))
             mf.write_obj(names[-1], p, faces)
         page = self.page_and_frames(names, 31, "--interp", "smooth", "--ease", "in-out", "--key-frames", "0,11,30",
                                     "--fps", 30)
-        r, _ = self.assert_poses(page, [0, 11, 15, 30], [{"do": "info"}])
-        self.assertEqual(r["results"][4]["job"]["keys"], [0, 11, 30])
-        self.assertEqual(r["results"][4]["job"]["fps"], 30)
+        doc, _ = mf.read_glb(self.path("anim.glb"))
+        self.assertEqual(len(doc["meshes"][0]["primitives"][0]["targets"]), 2)
+        r, _ = self.assert_poses(page, [0, 5, 11, 15, 30], [{"do": "info"}])
+        self.assertEqual(r["results"][5]["job"]["keys"], [0, 11, 30])
+        self.assertEqual(r["results"][5]["job"]["fps"], 30)
 
     def test_parts_with_a_hierarchy(self):
         v, f = mf.box((0.5, 3, 0.5))
@@ -225,6 +231,17 @@ class poses(case):
         doc, _ = mf.read_glb(self.path("out", "anim.glb"))
         self.assertEqual(doc["images"], [{"uri": "../in/tex%20dir/wood.png"}])
 
+    def test_demo_2_boxes_drawn_as_instances(self):
+        """The assignment's second demo (64 boxes, 4 shared meshes, named
+        nodes in three poses): each shared mesh is drawn as one InstancedMesh,
+        and the instances are where tween_cli's frames put the boxes."""
+        subprocess.run([sys.executable, os.environ["SPHERE_DEMO"], self.dir], check=True, stdout=subprocess.DEVNULL)
+        poses = [self.path(p) for p in ("grid.glb", "sphere.glb", "formation.glb")]
+        page = self.page_and_frames(poses, 31, "--key-frames", "0,15,30", "--match-parts", "name", "--ease", "in-out")
+        r, _ = self.assert_poses(page, [0, 7, 15, 23, 30], [{"do": "info"}])
+        self.assertEqual(r["results"][5]["instanced"], [16, 16, 16, 16])
+        self.assertEqual(r["results"][5]["job"]["keys"], [0, 15, 30])
+
     def test_exploded_engine(self):
         engine = os.environ["ENGINE"]
         end = self.path("exploded.glb")
@@ -270,9 +287,10 @@ class controls(case):
             {"do": "pixels", "w": 160, "h": 100},                 # 18
             {"do": "screenshot", "path": shot},                   # 19
         ]
-        r = self.probe(page, steps)
+        r = self.probe(page, steps, hash="environment")  # the prefiltered environment, even in software
         res = r["results"]
         self.assertEqual(res[0]["keyMarks"], 3)
+        self.assertEqual(res[0]["lights"], "a default light")
         self.assertEqual(res[1]["frame"], 13)
         self.assertAlmostEqual(res[1]["t"], 13 / 40)
         self.assertEqual([res[2]["frame"], res[3]["frame"], res[4]["frame"]], [14, 13, 12])

@@ -102,6 +102,13 @@ function setUpLights(scene, renderer, gltf, requestRender) {
   sun.position.set(3, 5, 4);
   scene.add(sun, sun.target);
   scene.add(new THREE.HemisphereLight(0xf0f4ff, 0x5a6270, 0.9));
+  // A software renderer (a machine without a GPU) takes seconds to
+  // prefilter an environment, the page frozen meanwhile: none there
+  // (#environment in the page's address asks for it all the same).
+  if (softwareRenderer(renderer) && location.hash !== '#environment') {
+    hook.environmentReady = true;
+    return 'a default light (no environment map: a software renderer)';
+  }
   hook.environmentReady = false;
   setTimeout(() => {
     const pmrem = new THREE.PMREMGenerator(renderer);
@@ -112,6 +119,53 @@ function setUpLights(scene, renderer, gltf, requestRender) {
     requestRender();
   }, 0);
   return 'a default light';
+}
+
+function softwareRenderer(renderer) {
+  const gl = renderer.getContext();
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  return /SwiftShader|llvmpipe|softpipe|Software/i.test(name);
+}
+
+/// Meshes that share one geometry and one material (demo 2's 4,096 boxes
+/// are 4 glTF meshes) drawn as one InstancedMesh each: one draw call, not
+/// thousands. The glTF's own objects stay in the scene, hidden, and keep
+/// taking the animation; each pose copies their world matrices into the
+/// instances. Not for morphing, skinned or mirrored meshes (an instance
+/// cannot turn its faces inside out as a mirrored mesh does), nor for
+/// fewer than 8 sharers.
+function instanced(root, scene) {
+  const groups = new Map();
+  root.updateMatrixWorld(true);
+  root.traverse((o) => {
+    if (!o.isMesh || o.isSkinnedMesh || Object.keys(o.geometry.morphAttributes).length > 0) return;
+    if (o.matrixWorld.determinant() <= 0) return;
+    const key = o.geometry.uuid + ' ' + [].concat(o.material).map((m) => m.uuid).join(',');
+    if (!groups.has(key)) groups.set(key, []);
+    groups.get(key).push(o);
+  });
+  const out = [];
+  for (const members of groups.values()) {
+    if (members.length < 8) continue;
+    const mesh = new THREE.InstancedMesh(members[0].geometry, members[0].material, members.length);
+    mesh.name = 'posetween instances';
+    mesh.frustumCulled = false;
+    members.forEach((m, i) => {
+      m.visible = false;
+      m.userData.posetweenInstance = { mesh, index: i };
+    });
+    scene.add(mesh);
+    out.push({ mesh, members });
+  }
+  return out;
+}
+
+function syncInstances(groups) {
+  for (const g of groups) {
+    g.members.forEach((m, i) => g.mesh.setMatrixAt(i, m.matrixWorld));
+    g.mesh.instanceMatrix.needsUpdate = true;
+  }
 }
 
 /// Primitives without a material get a neutral grey, not glTF's default
@@ -156,6 +210,7 @@ class Viewer {
     this.scene.add(this.root);
     neutralDefaults(gltf);
     this.lightNote = setUpLights(this.scene, this.renderer, gltf, () => this.requestRender());
+    this.instances = instanced(this.root, this.scene);
     this.mixer = new THREE.AnimationMixer(this.root);
     if (this.clip) {
       // Posed by setting the action's time and updating by 0 (three.js
@@ -189,6 +244,7 @@ class Viewer {
       this.mixer.update(0);
     }
     this.root.updateMatrixWorld(true);
+    syncInstances(this.instances);
     this.requestRender();
     this.onPose && this.onPose();
   }
@@ -350,6 +406,7 @@ function exposeHook(v, controls) {
   Object.assign(hook, {
     job: v.job,
     lights: v.lightNote,
+    instanced: () => v.instances.map((g) => g.members.length),
     setT: (t) => { v.playing = false; v.poseAt(t * v.span); v.render(); return v.tOf(v.frame); },
     setFrame: (k) => { v.playing = false; v.poseAt(k); v.render(); return v.frame; },
     t: () => v.tOf(v.frame),
@@ -363,18 +420,22 @@ function exposeHook(v, controls) {
       const o = v.nodes.objects[i];
       return o ? rows(o.matrixWorld) : null;
     },
-    /// Every mesh's vertices in world coordinates (morph targets applied),
-    /// with the glTF node each belongs to.
+    /// Every mesh's vertices in world coordinates as drawn (morph targets
+    /// applied; a shared mesh's through its instance's matrix), with the
+    /// glTF node each belongs to.
     worldPositions: () => {
       const out = [];
+      const m4 = new THREE.Matrix4();
       v.root.traverse((o) => {
         if (!o.isMesh) return;
         let node = -1;
         for (let p = o; p && node < 0; p = p.parent) { const i = v.nodes.objects.indexOf(p); if (i >= 0) node = i; }
+        const inst = o.userData.posetweenInstance;
+        const world = inst ? (inst.mesh.getMatrixAt(inst.index, m4), m4) : o.matrixWorld;
         const count = o.geometry.attributes.position.count;
         const xyz = new Array(count * 3);
         for (let i = 0; i < count; ++i) {
-          o.getVertexPosition(i, v3).applyMatrix4(o.matrixWorld);
+          o.getVertexPosition(i, v3).applyMatrix4(world);
           xyz[3 * i] = v3.x; xyz[3 * i + 1] = v3.y; xyz[3 * i + 2] = v3.z;
         }
         out.push({ node, positions: xyz });
@@ -400,7 +461,7 @@ function exposeHook(v, controls) {
       let mesh = null;
       if (o) o.traverse((c) => { if (!mesh && c.isMesh) mesh = c; });
       if (!mesh) return null;
-      const box = new THREE.Box3().setFromObject(mesh, true);
+      const box = new THREE.Box3().setFromObject(mesh, false);
       const c = box.getCenter(new THREE.Vector3()).project(v.camera);
       const r = v.canvas.getBoundingClientRect();
       return [r.left + ((c.x + 1) / 2) * r.width, r.top + ((1 - c.y) / 2) * r.height];
