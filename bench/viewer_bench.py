@@ -3,8 +3,9 @@
 WebGL through SwiftShader: a real GPU is far faster): for the cube, the 64-box
 and the 4,096-box demo 2 scenes (examples/demos/make_sphere_demo.py, three
 poses, -n 180), the page's size, the time from navigation to the first
-rendered frame and to the page's being ready, and the frames per second
-while it plays (median of --runs page loads).
+rendered frame and to the page's being ready, the frames per second while
+it plays, and the main thread's milliseconds per frame posing the scene and
+drawing it (to gl.finish) (medians of --runs page loads).
 
     bench/viewer_bench.py TWEEN_CLI [--runs 3] [--counts 64,4096]
 
@@ -32,16 +33,19 @@ def probe(page, steps):
 
 
 def measure(name, page, runs):
-    first, ready, fps = [], [], []
+    first, ready, fps, pose, draw = [], [], [], [], []
     for _ in range(runs):
-        r = probe(page, [{"do": "environment"}, {"do": "fps", "ms": 4000}])
+        r = probe(page, [{"do": "environment"}, {"do": "fps", "ms": 4000}, {"do": "timeFrames", "count": 20}])
         assert not (r["requests"] or r["consoleErrors"] or r["pageErrors"] or r["hookErrors"]), r
         first.append(r["firstFrameMs"] / 1000)
         ready.append(r["readyMs"] / 1000)
         fps.append(r["results"][1]["fps"])
+        pose.append(r["results"][2]["pose"])
+        draw.append(r["results"][2]["draw"])
     size = os.path.getsize(page)
-    print("| %s | %.2f MB | %.2f s | %.2f s | %.1f |" % (name, size / 1e6, statistics.median(first),
-                                                       statistics.median(ready), statistics.median(fps)))
+    m = statistics.median
+    print("| %s | %.2f MB | %.2f s | %.2f s | %.1f | %.1f + %.1f ms |" % (name, size / 1e6, m(first), m(ready), m(fps),
+                                                                     m(pose), m(draw)))
     sys.stdout.flush()
 
 
@@ -52,8 +56,8 @@ def main():
     ap.add_argument("--counts", default="64,4096")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="viewer_bench_")
-    print("| scene | page | first frame | ready | frames/s playing |")
-    print("|---|---|---|---|---|")
+    print("| scene | page | first frame | ready | frames/s playing | a frame: pose + draw |")
+    print("|---|---|---|---|---|---|")
     data = os.path.join(ROOT, "examples", "data")
     cube = os.path.join(work, "cube.html")
     subprocess.run([a.tween_cli, os.path.join(data, "cube_start.obj"), os.path.join(data, "cube_end.obj"), "-n", "48",

@@ -8,6 +8,7 @@
 // clickKey {index}, clickPlay, slider {x}, hover {node}, press {key},
 // wait {ms}, pixels {w, h}, environment, frames {index?, call?, arg?} (first: a page of iframes),
 // screenshot {path} (the canvas alone), fps {ms}.
+// PROBE_INIT (environment): script run in the page before its own.
 // Every request beyond the page itself (requests; blob: and data: URLs,
 // which stay in the page's memory, apart as memoryRequests), every console
 // error and page error is reported (the page must make none).
@@ -72,6 +73,7 @@ async function run(step, page) {
       await page.screenshot({ path: step.path, fullPage: false });
       return { path: step.path };
     case 'fps': return { fps: await page.evaluate((ms) => window.posetween.measureFps(ms), step.ms) };
+    case 'timeFrames': return await page.evaluate((n) => window.posetween.timeFrames(n), step.count);
     case 'info': return await page.evaluate(() => ({ job: window.posetween.job, names: window.posetween.nodeNames(),
       bounds: window.posetween.bounds(), lights: window.posetween.lights, instanced: window.posetween.instanced(), keyMarks: document.querySelectorAll('.pt-key').length,
       readout: document.getElementById('pt-readout').textContent }));
@@ -87,6 +89,7 @@ async function main() {
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS, headless: true });
   try {
     const page = await browser.newPage({ viewport: { width: 960, height: 640 } });
+    if (process.env.PROBE_INIT) await page.addInitScript(process.env.PROBE_INIT);  // before the page's own scripts
     page.on('request', (r) => {
       if (/^(blob|data):/.test(r.url())) report.memoryRequests.push(r.url().slice(0, 64));
       else if (r.url() !== url && r.url() !== url.split('#')[0]) report.requests.push(r.url());

@@ -57,12 +57,13 @@ class case(unittest.TestCase):
         self.assertEqual(rc, 0, err)
         return out, err
 
-    def probe(self, page, steps, hash=None):
+    def probe(self, page, steps, hash=None, init=None):
         """probe.js on `page`; fails on any request, console or page error."""
         with open(self.path("steps.json"), "w") as f:
             json.dump(steps, f)
+        env = dict(os.environ, PROBE_INIT=init) if init else None
         p = subprocess.run(["node", PROBE, page, self.path("steps.json")] + ([hash] if hash else []), capture_output=True,
-                           text=True, timeout=600)
+                           text=True, timeout=600, env=env)
         self.assertEqual(p.returncode, 0, p.stderr)
         r = json.loads(p.stdout)
         self.assertEqual(r["requests"], [], "the page asked for something beyond itself")
@@ -131,6 +132,10 @@ class poses(case):
         half = Rotation.from_rotvec(rot.as_rotvec() / 2)
         m = np.array(r["results"][4]["matrices"][0])
         np.testing.assert_allclose(m[:3, :3], half.as_matrix(), atol=1e-5)
+        # A browser without Uint8Array.fromBase64 (before Chrome 140, Firefox
+        # 133, Safari 18.2) decodes the GLB with atob: the same page.
+        old = self.probe(page, [{"do": "setFrame", "frame": 24, "positions": True}], init="delete Uint8Array.fromBase64")
+        self.assertEqual(old["results"][0]["positions"], r["results"][1]["positions"])
         # Decoupled: the centroid halfway along the straight line.
         np.testing.assert_allclose(m[:3, 3], (a.mean(axis=0) + b.mean(axis=0)) / 2, atol=1e-5)
         np.testing.assert_allclose(m[3], [0, 0, 0, 1])

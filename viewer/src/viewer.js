@@ -42,6 +42,7 @@ function jobFacts(meta, clip) {
 }
 
 function decodeBase64(text) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(text.trim()).buffer;  // Chrome 140+, Firefox 133+
   const s = atob(text.replace(/\s+/g, ''));
   const bytes = new Uint8Array(s.length);
   for (let i = 0; i < s.length; ++i) bytes[i] = s.charCodeAt(i);
@@ -107,7 +108,7 @@ function setUpLights(scene, renderer, gltf, requestRender) {
   // (#environment in the page's address asks for it all the same).
   if (softwareRenderer(renderer) && location.hash !== '#environment') {
     hook.environmentReady = true;
-    return 'a default light (no environment map: a software renderer)';
+    return 'a default light (software renderer: no environment map)';
   }
   hook.environmentReady = false;
   setTimeout(() => {
@@ -263,10 +264,21 @@ class Viewer {
     this.poseAt(j.first);
     const sphere = box.isEmpty() ? new THREE.Sphere(new THREE.Vector3(), 1) : box.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 1e-6);
+    // The nearest camera on a fixed direction that sees the box's 8
+    // corners: for each, dist >= its depth offset + its sideways offset /
+    // tan(half the field of view), across and up.
     const fov = THREE.MathUtils.degToRad(this.camera.fov);
-    const hfov = 2 * Math.atan(Math.tan(fov / 2) * this.camera.aspect);
-    const dist = (r / Math.sin(Math.min(fov, hfov) / 2)) * 0.9;
+    const tanUp = Math.tan(fov / 2), tanAcross = tanUp * this.camera.aspect;
     const dir = new THREE.Vector3(0.9, 0.6, 1.2).normalize();
+    const across = new THREE.Vector3().crossVectors(dir.clone().negate(), new THREE.Vector3(0, 1, 0)).normalize();
+    const up = new THREE.Vector3().crossVectors(across, dir.clone().negate());
+    let dist = 0;
+    const q = new THREE.Vector3();
+    for (let i = 0; i < 8 && !box.isEmpty(); ++i) {
+      q.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).sub(sphere.center);
+      dist = Math.max(dist, q.dot(dir) + Math.abs(q.dot(across)) / tanAcross, q.dot(dir) + Math.abs(q.dot(up)) / tanUp);
+    }
+    dist = Math.max(dist * 1.08, r * 0.5);
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
     this.camera.near = r * 0.01;
     this.camera.far = dist + r * 60;
@@ -465,6 +477,24 @@ function exposeHook(v, controls) {
       const c = box.getCenter(new THREE.Vector3()).project(v.camera);
       const r = v.canvas.getBoundingClientRect();
       return [r.left + ((c.x + 1) / 2) * r.width, r.top + ((1 - c.y) / 2) * r.height];
+    },
+    /// Milliseconds per frame spent posing (the animation, the world
+    /// matrices, the instances) and drawing (to the end of the GPU's work),
+    /// over `count` frames.
+    timeFrames: (count) => {
+      const gl = v.renderer.getContext();
+      let pose = 0, draw = 0;
+      for (let i = 0; i < count; ++i) {
+        const t0 = performance.now();
+        v.poseAt(v.job.first + ((v.job.last - v.job.first) * (i + 0.5)) / count);
+        const t1 = performance.now();
+        v.render();
+        gl.finish();
+        const t2 = performance.now();
+        pose += t1 - t0;
+        draw += t2 - t1;
+      }
+      return { pose: pose / count, draw: draw / count };
     },
     /// Frames rendered per second while playing for `ms` milliseconds.
     measureFps: (ms) => new Promise((resolve) => {
