@@ -411,10 +411,9 @@ function wireHover(v) {
   };
 }
 
-/// The test hook's calls (tests/viewer/probe.js).
+/// The test hook's calls (tests/viewer/probe.js): posing, what is drawn,
+/// and measures.
 function exposeHook(v, controls) {
-  const v3 = new THREE.Vector3();
-  const rows = (m) => { const e = m.elements; return [0, 1, 2, 3].map((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]); };
   Object.assign(hook, {
     job: v.job,
     lights: v.lightNote,
@@ -425,6 +424,14 @@ function exposeHook(v, controls) {
     frame: () => v.frame,
     playing: () => v.playing,
     toggle: controls.toggle,
+  }, inspection(v), measures(v, controls));
+}
+
+/// The hook's look at what is drawn: nodes, matrices, vertices, bounds.
+function inspection(v) {
+  const v3 = new THREE.Vector3();
+  const rows = (m) => { const e = m.elements; return [0, 1, 2, 3].map((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]); };
+  return {
     nodeNames: () => v.nodes.names.slice(),
     /// Node n's (an index or a name) world matrix, row-major 4x4.
     nodeMatrix: (n) => {
@@ -454,6 +461,12 @@ function exposeHook(v, controls) {
       });
       return out;
     },
+  };
+}
+
+/// The hook's measures: pixels, frame timings, the frame rate.
+function measures(v, controls) {
+  return {
     /// The canvas as rendered now (without the ground grid unless `grid`),
     /// scaled to w x h, RGBA.
     pixels: (w, h, grid = false) => {
@@ -503,7 +516,7 @@ function exposeHook(v, controls) {
       if (!v.playing) controls.toggle();
       setTimeout(() => { controls.toggle(); resolve(((v.frameCount - n0) * 1000) / (performance.now() - t0)); }, ms);
     }),
-  });
+  };
 }
 const loopBox = () => document.getElementById('pt-loop');
 
