@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 
 #include <posetween/scene.hpp>
@@ -190,4 +192,58 @@ TEST_CASE("plan::from_scenes pairs parts as a job does", "[job]") {
   CHECK(notes.back() == "2 parts, matched by name");
   m.match_parts = part_matching::order;  // by order the shapes differ: refused
   CHECK_THROWS_AS(plan::from_scenes({scene_of(id, id, false), scene_of(xa, xb, true)}, {"start", "end"}, how, m), io_error);
+}
+
+namespace {
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// A GLB of `json` and no BIN chunk.
+std::string glb_of(std::string json) {
+  while (json.size() % 4) json += ' ';
+  const auto u32 = [](std::size_t v) {
+    std::string s(4, '\0');
+    for (int i = 0; i < 4; ++i) s[std::size_t(i)] = char((v >> (8 * i)) & 0xFF);
+    return s;
+  };
+  return "glTF" + u32(2) + u32(20 + json.size()) + u32(json.size()) + "JSON" + json;
+}
+}  // namespace
+
+TEST_CASE("run: a page is the viewer around the animated GLB's bytes", "[job]") {
+  temp_dir d;
+  job j = two_poses(d, "anim.glb", 5);
+  j.key_frames = {0, 4};
+  run(j);
+  j.output = d / "anim.html";
+  const report r = run(j);
+  REQUIRE(r.done);
+  CHECK(r.done->outputs == std::vector<std::string>{d / "anim.html"});
+  // Streamed as it is made, the page is the whole page made at once around
+  // -o anim.glb's bytes (posetween/scene/viewer.hpp).
+  const page_facts facts{"a.obj \xe2\x86\x92 b.obj", 5, 0, 4, 24, {0, 4}};
+  const std::string page = bytes_of(d / "anim.html");
+  CHECK(page == viewer_page(bytes_of(d / "anim.glb"), facts));
+  CHECK(page.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(page.find("id=\"posetween-draco-wasm\"") == std::string::npos);
+  // A frame pattern is refused before anything is read.
+  j.output = d / "f%02d.html";
+  CHECK_THROWS_AS(run(j), usage_error);
+}
+
+TEST_CASE("viewer: the Draco decoder only for a GLB that uses it", "[job]") {
+  const std::string plain = glb_of(R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_unlit"]})");
+  const std::string draco = glb_of(R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"]})");
+  CHECK_FALSE(glb_uses_draco(plain));
+  CHECK(glb_uses_draco(draco));
+  CHECK_FALSE(glb_uses_draco(draco.substr(0, draco.size() - 8)));  // the JSON cut short
+  CHECK_FALSE(glb_uses_draco("not a glb at all, not even twenty bytes"));
+  const page_facts facts{"t <b>&</b> {{META}}", 0, 0, 0, 0, {}};
+  const std::string page = viewer_page(draco, facts);
+  CHECK(page.find("id=\"posetween-draco-wasm\"") != std::string::npos);
+  CHECK(page.find("<title>t &lt;b&gt;&amp;&lt;/b&gt; {{META}} - posetween</title>") != std::string::npos);
+  CHECK(page.find(R"(id="posetween-meta">{"title":"t \u003cb>&\u003c/b> {{META}}"}</script>)") != std::string::npos);
+  CHECK(viewer_page(plain, facts).find("id=\"posetween-draco-wasm\"") == std::string::npos);
 }
