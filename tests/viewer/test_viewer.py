@@ -340,6 +340,28 @@ class errors(case):
             self.assertFalse(os.path.exists(self.path("anim.html")))
         self.assertEqual(sorted(os.listdir(self.dir)), ["bad.obj", "bent.obj", "t.obj"])
 
+    def test_a_file_a_gltf_start_names_that_a_page_cannot_hold(self):
+        """-o anim.glb names START's files; a page must hold them: a missing
+        image or one of no image type fails naming START and the file."""
+        v, f = mf.box()
+        uv = np.tile([[0, 0], [1, 0], [1, 1], [0, 1]], (6, 1))
+        mats = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+        for name, x in (("s.gltf", 0), ("e.gltf", 2)):
+            mf.write_gltf_scene(self.path(name), [{"name": "a", "mesh": 0, "translation": [x, 0, 0]}, {"name": "b", "mesh": 0}],
+                                [0, 1], [(v, f, 0, uv)], materials=mats, images=[{"uri": "skin.tga"}],
+                                textures=[{"source": 0}])
+        open(self.path("skin.tga"), "wb").write(b"\0\0\x02" + bytes(40))
+        args = [self.path("s.gltf"), self.path("e.gltf"), "-n", 3, "-o"]
+        self.ok(*args, self.path("anim.glb"))
+        rc, _, err = tween(*args, self.path("anim.html"))
+        self.assertEqual(rc, 1)
+        self.assertIn("s.gltf: image 'skin.tga' is not PNG, JPEG, WebP or KTX2", err)
+        os.remove(self.path("skin.tga"))
+        rc, _, err = tween(*args, self.path("anim.html"))
+        self.assertEqual(rc, 1)
+        self.assertIn("s.gltf: cannot read 'skin.tga', which it names", err)
+        self.assertFalse(os.path.exists(self.path("anim.html")))
+
     def test_a_page_takes_no_frame_pattern(self):
         start, end = os.path.join(DATA, "cube_start.obj"), os.path.join(DATA, "cube_end.obj")
         rc, _, err = tween(start, end, "-n", 5, "-o", self.path("f%04d.html"))

@@ -3,10 +3,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include <glm/gtc/matrix_inverse.hpp>
