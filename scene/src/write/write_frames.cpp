@@ -78,10 +78,14 @@ template <class F> void for_each_index(std::size_t count, unsigned workers, F&& 
 /// the frame range and rate, the keys' frames.
 page_facts facts_of(const motion_plan& plan, const output_spec& spec) {
   page_facts f;
-  for (const plan_key& k : plan.keys()) {
-    f.title += (f.title.empty() ? "" : " \xe2\x86\x92 ") + std::filesystem::u8path(k.path).filename().u8string();
-    f.keys.push_back(k.frame);
-  }
+  const auto& keys = plan.keys();
+  const auto name = [&keys](std::size_t j) { return std::filesystem::u8path(keys[j].path).filename().u8string(); };
+  const char* arrow = " \xe2\x86\x92 ";
+  for (std::size_t j = 0; j < keys.size() && keys.size() <= 4; ++j) f.title += (j ? arrow : "") + name(j);
+  if (keys.size() > 4)  // "a.obj -> b.obj -> ... -> z.obj (12 poses)"
+    f.title = name(0) + arrow + name(1) + arrow + "..." + arrow + name(keys.size() - 1) + " (" +
+              std::to_string(keys.size()) + " poses)";
+  for (const plan_key& k : keys) f.keys.push_back(k.frame);
   f.frames = spec.frames;
   f.first = spec.first;
   f.last = spec.last;
