@@ -291,6 +291,9 @@ class controls(case):
             {"do": "setT", "t": 0.5},                             # 17
             {"do": "pixels", "w": 160, "h": 100},                 # 18
             {"do": "screenshot", "path": shot},                   # 19
+            {"do": "clickPlay"},                                  # 20: the Play button has the focus
+            {"do": "press", "key": "Space"},                      # 21: Space pauses, once (no click on keyup)
+            {"do": "wait", "ms": 300},                            # 22
         ]
         r = self.probe(page, steps, hash="environment")  # the prefiltered environment, even in software
         res = r["results"]
@@ -308,6 +311,9 @@ class controls(case):
         self.assertTrue(res[11]["playing"])
         self.assertGreater(res[12]["frame"], res[10]["frame"])
         self.assertFalse(res[13]["playing"])
+        self.assertTrue(res[20]["playing"])
+        self.assertFalse(res[21]["playing"])
+        self.assertFalse(res[22]["playing"])
         # The picture: the object covers a plausible share of the canvas and
         # moves between t = 0 and t = 0.5.
         a = np.reshape(res[16]["pixels"], (100, 160, 4))[:, :, :3].astype(float)

@@ -363,6 +363,9 @@ function wireControls(v) {
     else return;
     e.preventDefault();
   }, true);
+  // A focused button (Play, a key's mark) would click on Space's keyup:
+  // Space is the page's own play key.
+  window.addEventListener('keyup', (e) => { if (e.key === ' ' || e.code === 'Space') e.preventDefault(); }, true);
   v.tick = (now) => {
     if (!v.playing) return;
     if (v.lastTick !== null && v.lastTick !== undefined) {
