@@ -104,9 +104,11 @@ function setUpLights(scene, renderer, gltf, requestRender) {
   scene.add(sun, sun.target);
   scene.add(new THREE.HemisphereLight(0xf0f4ff, 0x5a6270, 0.9));
   // A software renderer (a machine without a GPU) takes seconds to
-  // prefilter an environment, the page frozen meanwhile: none there
-  // (#environment in the page's address asks for it all the same).
-  if (softwareRenderer(renderer) && location.hash !== '#environment') {
+  // prefilter an environment, the page frozen meanwhile: none there unless
+  // a material is metallic (a metal reflects its environment and is black
+  // without one; glTF's default metalness is 1), or #environment in the
+  // page's address asks for it.
+  if (softwareRenderer(renderer) && !metallic(scene) && location.hash !== '#environment') {
     hook.environmentReady = true;
     return 'a default light (software renderer: no environment map)';
   }
@@ -120,6 +122,12 @@ function setUpLights(scene, renderer, gltf, requestRender) {
     requestRender();
   }, 0);
   return 'a default light';
+}
+
+function metallic(scene) {
+  let any = false;
+  scene.traverse((o) => { if (o.isMesh) any = any || [].concat(o.material).some((m) => (m.metalness || 0) > 0.3); });
+  return any;
 }
 
 function softwareRenderer(renderer) {
