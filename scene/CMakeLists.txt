@@ -18,6 +18,7 @@ endif()
 find_package(draco REQUIRED)      # KHR_draco_mesh_compression (Debian's libdraco-dev)
 find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geometry)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)     # tween_cli's options, parsed for every front end (command_line.hpp)
 find_package(Threads REQUIRED)
 
 # The viewer's page, script and Draco decoder (viewer/: bundled from npm's
@@ -42,7 +43,8 @@ add_library(posetween_scene STATIC
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
   src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp src/write/encode_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
-  src/job/options.cpp src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp)
+  src/job/options.cpp src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp
+  src/job/command_line.cpp)
 add_library(posetween::scene ALIAS posetween_scene)
 set_target_properties(posetween_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene
                       OUTPUT_NAME posetween_scene)
@@ -54,7 +56,7 @@ target_link_libraries(posetween_scene
   PUBLIC posetween::posetween
   PRIVATE Threads::Threads ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} draco::draco
           $<BUILD_INTERFACE:posetween_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-          $<BUILD_INTERFACE:nanoflann::nanoflann>)
+          $<BUILD_INTERFACE:nanoflann::nanoflann> $<BUILD_INTERFACE:CLI11::CLI11>)
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
 # containers (instantiated in our file, so not silenced as a system header).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -1,12 +1,13 @@
 # libposetween_c: the C ABI (include/posetween_c.h), a shared library that
 # exports only pt_* (the scene library inside it is hidden by exports.map).
-add_library(posetween_c SHARED posetween_c.cpp)
+find_package(nlohmann_json REQUIRED)  # the JSON of reports and notes
+add_library(posetween_c SHARED posetween_c.cpp abi_maths.cpp abi_scene.cpp abi_plan.cpp)
 add_library(posetween::c ALIAS posetween_c)
 set_target_properties(posetween_c PROPERTIES EXPORT_NAME c VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(posetween_c PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(posetween_c PRIVATE posetween_scene posetween_warnings)
+target_link_libraries(posetween_c PRIVATE posetween_scene posetween_warnings nlohmann_json::nlohmann_json)
 target_link_options(posetween_c PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
 set_property(TARGET posetween_c APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
 

@@ -1,15 +1,14 @@
-// posetween's C ABI (include/posetween_c.h) over the header-only maths and
-// the scene library's in-memory plan. Every entry point catches everything:
-// no C++ exception crosses the boundary.
+// posetween's C ABI (include/posetween_c.h): what its parts share (the
+// calling thread's message, statuses, matrices), the functions of ABI 1
+// (pt_fit_rigid_d/_f, pt_interpolate, pt_tween_vertices_d/_f) and the
+// statuses. The rest: abi_maths.cpp, abi_scene.cpp, abi_plan.cpp. Every entry
+// point catches everything: no C++ exception crosses the boundary.
 
-#define PT_BUILDING_LIBRARY
-#include <posetween_c.h>
+#include "internal.hpp"
 
 #include <cmath>
-#include <exception>
-#include <new>
-#include <string>
-#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <posetween/fit.hpp>
 #include <posetween/interpolate.hpp>
@@ -17,22 +16,32 @@
 #include <posetween/scene/plan.hpp>
 #include <posetween/version.hpp>
 
+namespace pt_abi {
+
 namespace {
-
-using posetween::vec3;
-using vec3d = vec3<double>;
 thread_local std::string last_error;
+}
 
-int fail(int status, std::string why = {}) {
+int fail(int status, std::string why) {
   last_error = why.empty() ? pt_status_string(status) : std::move(why);
   return status;
 }
 
-/// Runs f, turning every exception into a status.
-template <class F> int guarded(F&& f) noexcept {
+int status_of_current_exception() noexcept {
+  namespace ps = posetween::scene;
   try {
-    return f();
-  } catch (const posetween::scene::run_error& e) {
+    throw;
+  } catch (const status_error& e) {
+    return fail(e.status, e.what());
+  } catch (const ps::usage_error& e) {
+    return fail(PT_USAGE, e.what());
+  } catch (const ps::interrupted_error& e) {
+    return fail(PT_INTERRUPTED, e.what());
+  } catch (const ps::output_error& e) {
+    return fail(PT_OUTPUT, e.what());
+  } catch (const ps::io_error& e) {
+    return fail(PT_INPUT, e.what());
+  } catch (const ps::run_error& e) {
     return fail(PT_NOT_RIGID, e.what());
   } catch (const std::bad_alloc&) {
     return fail(PT_INTERNAL, "out of memory");
@@ -53,19 +62,72 @@ void write_matrix(const posetween::rigidd& x, double scale, double* m) {
   m[15] = 1;
 }
 
-/// A row-major rigid matrix; false if it is not one (to 1e-6).
-bool read_matrix(const double* m, posetween::rigidd& out) {
+namespace {
+/// Why a row-major matrix is not rigid (to 1e-6), or empty.
+std::string not_rigid_because(const double* m, posetween::mat3<double>& r) {
   for (int i = 0; i < 16; ++i)
-    if (!std::isfinite(m[i])) return false;
-  if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) return false;
-  posetween::mat3<double> r;
+    if (!std::isfinite(m[i])) return "holds a NaN or an infinity";
+  if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) return "not a rigid transform: the bottom row must be 0 0 0 1";
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[j][i] = m[4 * i + j];
+    for (int j = 0; j < 3; ++j) r[j][i] = m[4 * i + j];  // GLM: r[column][row]
   const posetween::mat3<double> rtr = glm::transpose(r) * r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (std::abs(rtr[i][j] - (i == j ? 1.0 : 0.0)) > 1e-6) return false;
-  if (glm::determinant(r) < 0) return false;
+      if (std::abs(rtr[i][j] - (i == j ? 1.0 : 0.0)) > 1e-6)
+        return "not a rigid transform: its upper 3x3 is not a rotation (orthonormal, determinant 1, to 1e-6)";
+  if (glm::determinant(r) < 0) return "not a rigid transform: its upper 3x3 is not a rotation (orthonormal, determinant 1, to 1e-6)";
+  return {};
+}
+}  // namespace
+
+posetween::rigidd rigid_of(const double* m, const std::string& name) {
+  need(m, name.c_str());
+  posetween::mat3<double> r;
+  const std::string why = not_rigid_because(m, r);
+  if (!why.empty()) throw status_error(PT_NOT_A_RIGID_MATRIX, name + ": " + why);
+  return {posetween::quatd::from_matrix(r), vec3d(m[3], m[7], m[11])};
+}
+
+std::string json_strings(const std::vector<std::string>& v) {
+  return nlohmann::json(v).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::vector<std::string> texts(const char* const* args, std::size_t n, const char* name) {
+  if (n) need(args, name);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!args[i]) throw status_error(PT_NULL_POINTER, std::string(name) + "[" + std::to_string(i) + "] is null");
+    out.emplace_back(args[i]);
+  }
+  return out;
+}
+
+std::vector<vec3d> finite_points(const double* xyz, std::size_t n, const std::string& name) {
+  if (n) need(xyz, name.c_str());
+  std::vector<vec3d> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = vec3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    if (!(std::isfinite(v[i].x) && std::isfinite(v[i].y) && std::isfinite(v[i].z)))
+      throw status_error(PT_NON_FINITE, name + ": point " + std::to_string(i) + " holds a NaN or an infinity");
+  }
+  return v;
+}
+
+std::function<bool()> cancelled_by(const pt_cancel* cancel) {
+  if (!cancel) return {};
+  return [cancel] { return cancel->raised.load(std::memory_order_relaxed); };
+}
+
+}  // namespace pt_abi
+
+namespace {
+
+using namespace pt_abi;
+
+/// A row-major rigid matrix; false if it is not one (to 1e-6).
+bool read_matrix(const double* m, posetween::rigidd& out) {
+  posetween::mat3<double> r;
+  if (!not_rigid_because(m, r).empty()) return false;
   out = {posetween::quatd::from_matrix(r), vec3d(m[3], m[7], m[11])};
   return true;
 }
@@ -173,11 +235,18 @@ const char* pt_status_string(int status) {
     case PT_NOT_A_RIGID_MATRIX: return "a matrix is not a rigid transform (a rotation, a translation, bottom row 0 0 0 1)";
     case PT_BAD_TOLERANCE: return "the tolerance must be a number >= 0";
     case PT_INTERNAL: return "an unexpected failure (see pt_last_error)";
+    case PT_USAGE: return "options that cannot work (an unknown option or a bad value)";
+    case PT_INPUT: return "a file missing, unreadable or corrupt, or poses that cannot be paired";
+    case PT_OUTPUT: return "an output cannot be written (nothing was left behind)";
+    case PT_INTERRUPTED: return "interrupted: nothing was written";
+    case PT_BAD_ARGUMENT: return "an argument is out of range";
     default: return "unknown status";
   }
 }
 
-const char* pt_last_error(void) { return last_error.c_str(); }
+const char* pt_last_error(void) { return pt_abi::last_error.c_str(); }
+
+uint32_t pt_abi_version(void) { return PT_ABI_VERSION; }
 
 const char* pt_version(void) { return posetween::version_string(); }
 
