@@ -2,12 +2,13 @@
 
 The maths (numpy in and out):
     fit_rigid   the rigid transform that best maps one point set onto another (Horn)
+    fit_rigid_batch  the same for B point sets in one call
     slerp       quaternion slerp, x, y, z, w order
     interpolate the rigid motion between two 4x4 poses (decoupled or screw)
     Path        a path of poses through key poses (linear or C2), with easing and turns
     match       the vertex correspondence of two poses listed in different orders
 
-The pipeline (tween_cli's, through the same C++ library):
+The pipeline (tween_cli's, through the same C++ library, libposetween_c, through ctypes):
     read        one pose file as arrays
     Plan        the motion through K poses of one mesh, asked at any time (vertices, body poses)
     animate     every frame of the motion through K poses of one mesh, as an array
@@ -24,34 +25,18 @@ import html as _html
 import os
 from typing import Any, Callable, Dict, Optional, Sequence, Tuple, Union
 
-from . import _core
-from ._core import (  # noqa: F401
-    Error,
-    FitResult,
-    InputError,
-    OutputError,
-    Path,
-    Plan,
-    UsageError,
-    animate,
-    fit_rigid,
-    interpolate,
-    match,
-    read,
-    slerp,
-)
+from . import _native
+from ._errors import Error, InputError, OutputError, PosetweenWarning, UsageError
+from ._maths import FitBatch, FitResult, Path, fit_rigid, fit_rigid_batch, interpolate, slerp
+from ._pipeline import Plan, animate, match, read, run_job, tween_options, viewer_page
 
-__version__: str = _core.__version__
+__version__: str = _native.VERSION
 
 __all__ = [
-    "Error", "UsageError", "InputError", "OutputError", "PosetweenWarning", "FitResult", "Path", "Plan",
-    "fit_rigid", "slerp", "interpolate", "match", "read", "animate", "tween", "view", "View", "__version__",
+    "Error", "UsageError", "InputError", "OutputError", "PosetweenWarning", "FitResult", "FitBatch", "Path", "Plan",
+    "fit_rigid", "fit_rigid_batch", "slerp", "interpolate", "match", "read", "animate", "tween", "view", "View",
+    "__version__",
 ]
-
-
-class PosetweenWarning(UserWarning):
-    """Something the user should know: a barely determined rotation, a symmetry resolved,
-    vertices merged by a reader. tween() also lists them in its report's 'warnings'."""
 
 
 def tween(
@@ -105,7 +90,7 @@ def tween(
     }
     if isinstance(inputs, (str, bytes)):
         raise UsageError("inputs: give a list of pose files, not one string")
-    return _core._tween([str(p) for p in inputs], str(output), int(frames), options, verbose, progress)
+    return run_job(tween_options([str(p) for p in inputs], str(output), int(frames), options), verbose, progress)
 
 
 class View:
@@ -174,6 +159,5 @@ def view(source: Union[str, "os.PathLike[str]", Dict[str, Any]], *, height: int 
         raise InputError("%s: cannot read it (%s)" % (path, e.strerror or e)) from e
     if glb[:4] != b"glTF":
         raise InputError("%s: not a GLB (no 'glTF' header)" % path)
-    page = _core._viewer_page(glb, os.path.basename(path), facts["frames"], facts["first"], facts["last"], 0.0,
-                              facts["keys"])
-    return View(page.decode("utf-8"), height)
+    page = viewer_page(glb, os.path.basename(path), facts["frames"], facts["first"], facts["last"], 0.0, facts["keys"])
+    return View(page, height)
