@@ -1,22 +1,45 @@
 #!/usr/bin/env bash
-# Builds the Python package once (a wheel in dist/) and installs it into
+# Builds the Python package once (one py3-none-<platform> wheel in dist/: pure
+# Python over libposetween_c, for every CPython >= 3.9) and installs it into
 #   .venv        Debian's Python 3.11 with numpy 2.x and the test tools from PyPI
 #   .venv-np1    the same Python seeing Debian's own numpy 1.24 and scipy 1.10
 #                (what Debian's Blender runs), with pytest from PyPI
-# Assumes scripts/install-deps.sh has run. Safe to run again (the build is
-# incremental, in build/python).
+#   .venv-py39   pyenv's CPython 3.9 (Rhino 8's), numpy, scipy and pytest from PyPI
+#   .venv-py313  pyenv's CPython 3.13 (Blender 5.1's), the same
+# Assumes scripts/install-deps.sh has run (and pyenv's 3.9 and 3.13, which this
+# kind of machine comes with). Safe to run again (the build is incremental, in
+# build/python).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 py=/usr/bin/python3   # Debian's: the one Blender embeds (not a pyenv or conda python3 on PATH)
+pip_quiet=(-q --disable-pip-version-check)
 
 [ -x .venv/bin/python ] || "$py" -m venv .venv
-.venv/bin/pip install -q --disable-pip-version-check -r python/requirements-dev.txt
+.venv/bin/pip install "${pip_quiet[@]}" -r python/requirements-dev.txt
 rm -f dist/posetween-*.whl
-.venv/bin/pip wheel -q --disable-pip-version-check --no-build-isolation --no-deps -w dist .
+.venv/bin/pip wheel "${pip_quiet[@]}" --no-build-isolation --no-deps -w dist .
 wheel="$(ls dist/posetween-*.whl)"
-.venv/bin/pip install -q --disable-pip-version-check --force-reinstall --no-deps "$wheel"
+case "$wheel" in
+  *-py3-none-linux_x86_64.whl) ;;
+  *) echo "python-env.sh: $wheel is not a py3-none-linux_x86_64 wheel (one wheel for every Python)" >&2; exit 1 ;;
+esac
+.venv/bin/pip install "${pip_quiet[@]}" --force-reinstall --no-deps "$wheel"
 
 [ -x .venv-np1/bin/python ] || "$py" -m venv --system-site-packages .venv-np1
-.venv-np1/bin/pip install -q --disable-pip-version-check pytest
-.venv-np1/bin/pip install -q --disable-pip-version-check --force-reinstall --no-deps "$wheel"
-echo "python-env.sh: $wheel in .venv ($(.venv/bin/python -c 'import numpy; print("numpy", numpy.__version__)')) and .venv-np1 ($(.venv-np1/bin/python -c 'import numpy; print("numpy", numpy.__version__)'))"
+.venv-np1/bin/pip install "${pip_quiet[@]}" pytest
+.venv-np1/bin/pip install "${pip_quiet[@]}" --force-reinstall --no-deps "$wheel"
+
+# The pyenv interpreters: the newest 3.9.x and 3.13.x under pyenv's root.
+pyenv_root="${PYENV_ROOT:-$HOME/.pyenv}"
+for minor in 3.9 3.13; do
+  interp="$(ls -d "$pyenv_root"/versions/"$minor".*/bin/python"$minor" 2>/dev/null | sort -V | tail -1 || true)"
+  [ -n "$interp" ] || { echo "python-env.sh: no CPython $minor under $pyenv_root/versions (pyenv install $minor)" >&2; exit 1; }
+  env=".venv-py${minor/./}"
+  [ -x "$env/bin/python" ] || "$interp" -m venv "$env"
+  "$env/bin/pip" install "${pip_quiet[@]}" numpy scipy pytest
+  "$env/bin/pip" install "${pip_quiet[@]}" --force-reinstall --no-deps "$wheel"
+done
+
+for env in .venv .venv-np1 .venv-py39 .venv-py313; do
+  echo "python-env.sh: $wheel in $env ($("$env/bin/python" -c 'import sys, numpy; print("Python %d.%d.%d" % sys.version_info[:3], "numpy", numpy.__version__)'))"
+done

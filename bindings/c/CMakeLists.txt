@@ -27,6 +27,15 @@ if(POSETWEEN_BUILD_TESTS)
   target_link_libraries(c_abi_test PRIVATE posetween_c m)
   add_test(NAME c_abi.c COMMAND c_abi_test)
   set_tests_properties(c_abi.c PROPERTIES LABELS c_abi PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
+  # The whole engine from C: every function, its refusals, no leak (under ASan in scripts/test.sh).
+  add_executable(c_abi_engine_test test_engine.c)
+  set_target_properties(c_abi_engine_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+  target_compile_options(c_abi_engine_test PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${POSETWEEN_WERROR}>:-Werror>)
+  target_link_libraries(c_abi_engine_test PRIVATE posetween_c m)
+  add_test(NAME c_abi.engine
+           COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && exec \"$0\" \"$1\" \"$2\""
+                   $<TARGET_FILE:c_abi_engine_test> ${PROJECT_SOURCE_DIR}/examples/data ${CMAKE_CURRENT_BINARY_DIR}/engine-work)
+  set_tests_properties(c_abi.engine PROPERTIES LABELS c_abi PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
   # Only pt_* leave the library.
   add_test(NAME c_abi.exports
            COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | grep -v '^pt_' | grep -v '^$' && exit 1 || exit 0"
