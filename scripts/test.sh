@@ -34,11 +34,14 @@ done
 .venv/bin/python -m mypy --strict --cache-dir=/dev/null examples/python/tween_poses.py
 .venv/bin/python examples/python/tween_poses.py build/test/python-example
 
-# The Blender add-on, when Blender is installed (CI installs it): its zip,
-# installed as a user installs it, against tween_cli's frames; then undo and
-# the panel under Xvfb (Blender's undo needs a window).
+# The Blender add-on's one zip (the package's wheel inside): both formats
+# checked (the extension's manifest, the legacy bl_info); then, when Blender
+# is installed (CI installs it), installed as a user installs it, against
+# tween_cli's frames; then undo and the panel under Xvfb (Blender's undo needs
+# a window).
+bash scripts/build-blender-addon.sh "$(ls dist/posetween-*-py3-none-*.whl)"
+/usr/bin/python3 tests/blender/test_zip.py dist/posetween_blender.zip include/posetween/version.hpp
 if command -v blender >/dev/null; then
-  bash scripts/build-blender-addon.sh
   user_scripts="$(mktemp -d)"
   trap 'rm -rf "$user_scripts"' EXIT
   BLENDER_USER_SCRIPTS="$user_scripts" blender -b --factory-startup --python-exit-code 1 \

@@ -4,8 +4,14 @@ animation, with a live t slider.
 The poses are compared as world-space vertices of the evaluated meshes
 (modifiers applied), so poses that differ only in their vertices (applied
 transforms, edited meshes, imported files) work, as they do in tween_cli.
-Everything is computed by the posetween package (the same C++ library as
-tween_cli); this add-on only moves data between Blender and it.
+Everything is computed by the posetween package (pure Python over
+libposetween_c, the same C++ library as tween_cli, both inside the add-on's
+_vendor folder: one zip for every Blender whatever its Python); this add-on
+only moves data between Blender and it.
+
+One zip, two formats: a legacy add-on (bl_info, Blender 3.4 to 4.1) and an
+extension (blender_manifest.toml, Blender 4.2 and later), so every import
+is relative.
 """
 
 bl_info = {
@@ -17,15 +23,6 @@ bl_info = {
     "description": "Rigid motion through poses of one mesh (or collections of parts), keyed on every frame",
     "category": "Animation",
 }
-
-import os
-import sys
-
-# The compiled posetween package ships inside the add-on (_vendor), built for
-# the Python that Blender runs.
-_vendor = os.path.join(os.path.dirname(os.path.abspath(__file__)), "_vendor")
-if os.path.isdir(_vendor) and _vendor not in sys.path:
-    sys.path.insert(0, _vendor)
 
 if "bpy" in locals():
     import importlib

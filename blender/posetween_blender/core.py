@@ -7,11 +7,15 @@ import bpy
 import mathutils
 import numpy as np
 
-import posetween as pt
+from ._vendor import posetween as pt  # the package and its library, inside the add-on (relative: an extension's rule)
 
 
 class TweenError(Exception):
-    """What the operator reports (tween_cli's text where posetween raised it)."""
+    """What the operator reports (tween_cli's text where posetween raised it; a hint
+    names the panel's field, not the Python keyword)."""
+
+    def __init__(self, text):
+        super().__init__(text.replace("(tolerance= to relax)", "(Tolerance to relax)"))
 
 
 def natural_key(name):
@@ -137,24 +141,47 @@ def key_object(obj, frames, bases, action_name):
 
 
 def frame_range(props, scene):
-    start = props.frame_start if props.frame_start >= 0 else scene.frame_start
-    end = props.frame_end if props.frame_end >= 0 else scene.frame_end
+    """The operator's range (-1: the scene's), or the panel's (its Scene range ticked: the scene's)."""
+    own = not getattr(props, "use_scene_range", False)
+    start = props.frame_start if own and props.frame_start >= 0 else scene.frame_start
+    end = props.frame_end if own and props.frame_end >= 0 else scene.frame_end
     if end <= start:
         raise TweenError("frame_end %d must come after frame_start %d" % (end, start))
     return start, end
 
 
-def tween_selected(context, props):
-    """The tween operator's work: returns a message; TweenError leaves the scene untouched."""
+def selected_poses(context):
+    """START (the active object) and the other selected meshes (natural name order),
+    or the reason they cannot be tweened."""
     start = context.active_object
     selected = [o for o in context.selected_objects if o.type == "MESH"]
     if context.mode != "OBJECT":
-        raise TweenError("tween works in Object mode")
+        return None, None, "works in Object mode"
     if start is None or start.type != "MESH" or start not in selected:
-        raise TweenError("the active object (START) must be a selected mesh")
+        return None, None, "make a selected mesh active: it is START"
     keys = sorted((o for o in selected if o != start), key=lambda o: natural_key(o.name))
     if not keys:
-        raise TweenError("select at least two mesh objects: the active one (START) and the poses it moves to")
+        return None, None, "select a second mesh: the pose START moves to"
+    return start, keys, None
+
+
+def collections_reason(start, keys):
+    """Why tween_collections cannot run on these names (None: it can)."""
+    if not start:
+        return "pick the start collection"
+    if not keys:
+        return "pick a key collection"
+    missing = [n for n in [start] + keys if n not in bpy.data.collections]
+    if missing:
+        return "no collection named '%s'" % missing[0]
+    return None
+
+
+def tween_selected(context, props):
+    """The tween operator's work: returns a message; TweenError leaves the scene untouched."""
+    start, keys, reason = selected_poses(context)
+    if reason:
+        raise TweenError("tween " + reason)
     fs, fe = frame_range(props, context.scene)
     plan = plan_objects(start, keys, context.evaluated_depsgraph_get(), props, fs, fe)
     w0 = as_array(start.matrix_world)
@@ -192,11 +219,9 @@ def tween_collections(context, props):
     if context.mode != "OBJECT":
         raise TweenError("tween_collections works in Object mode")
     names = [props.start] + [k.strip() for k in props.keys.split(",") if k.strip()]
-    if len(names) < 2:
-        raise TweenError("keys: name at least one collection after start")
-    missing = [n for n in names if n not in bpy.data.collections]
-    if missing:
-        raise TweenError("no collection named '%s'" % missing[0])
+    reason = collections_reason(names[0], names[1:])
+    if reason:
+        raise TweenError("tween_collections: " + reason)
     depsgraph = context.evaluated_depsgraph_get()
     built = [collection_scene(bpy.data.collections[n], depsgraph) for n in names]
     fs, fe = frame_range(props, context.scene)

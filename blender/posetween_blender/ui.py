@@ -45,7 +45,14 @@ class TweenOperator:
 
     @classmethod
     def poll(cls, context):
-        return context.mode == "OBJECT"
+        reason = cls.reason(context)
+        if reason:
+            cls.poll_message_set(reason)  # shown on the greyed button
+        return reason is None
+
+    @classmethod
+    def reason(cls, context):
+        return None if context.mode == "OBJECT" else "works in Object mode"
 
     def execute(self, context):
         try:
@@ -64,6 +71,10 @@ class POSETWEEN_OT_tween(TweenOperator, bpy.types.Operator):
     __annotations__ = {}
     work = core.tween_selected
 
+    @classmethod
+    def reason(cls, context):
+        return core.selected_poses(context)[2]
+
 
 @motion_properties
 class POSETWEEN_OT_tween_collections(TweenOperator, bpy.types.Operator):
@@ -75,6 +86,12 @@ class POSETWEEN_OT_tween_collections(TweenOperator, bpy.types.Operator):
                        "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO")}
     work = core.tween_collections
 
+    @classmethod
+    def reason(cls, context):
+        if context.mode != "OBJECT":
+            return "works in Object mode"
+        return None if len(bpy.data.collections) >= 2 else "needs two collections: START's parts and their key pose"
+
 
 def slide(self, context):
     error = None
@@ -85,17 +102,45 @@ def slide(self, context):
     self.slider_message = error or ""
 
 
+def take_scene_range(self, context):
+    """Unticking 'Scene range' starts the panel's own range from the scene's."""
+    if not self.use_scene_range:
+        self.frame_start, self.frame_end = context.scene.frame_start, context.scene.frame_end
+
+
 @motion_properties
 class POSETWEEN_settings(bpy.types.PropertyGroup):
-    __annotations__ = {"start": StringProperty(name="Start collection"),
-                       "keys": StringProperty(name="Key collections"),
+    __annotations__ = {"start": StringProperty(name="Start", description="the collection whose objects move"),
+                       "end": StringProperty(name="Key", description="the collection of their key pose"),
+                       "more_keys": StringProperty(name="More keys",
+                                                   description="further key collections, comma-separated, in order"),
                        "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO"),
+                       "use_scene_range": BoolProperty(name="Scene range", default=True, update=take_scene_range,
+                                                       description="key the scene's frame range"),
                        "t": FloatProperty(name="t", min=0.0, max=1.0, default=0.0, update=slide,
                                           description="pose the active object between START and the first other selected pose"),
                        "slider_message": StringProperty()}
 
 
+# The panel's own range is a real range (the operators' -1, "the scene's", is Scene range).
+POSETWEEN_settings.__annotations__.update(
+    frame_start=IntProperty(name="Start", default=1, min=0, description="the first keyed frame"),
+    frame_end=IntProperty(name="End", default=250, min=0, description="the last keyed frame"))
+
 SHARED = ("frame_start", "frame_end", "key_frames", "interp", "ease", "turns", "motion", "match", "tolerance", "hide_keys")
+LABELS = {"key_frames": "Key frames", "interp": "Path", "ease": "Ease", "turns": "Turns", "motion": "Motion",
+          "match": "Vertices", "tolerance": "Tolerance", "hide_keys": "Hide keys"}
+
+
+def key_names(s):
+    return [n for n in [s.end] + [k.strip() for k in s.more_keys.split(",")] if n]
+
+
+def pass_settings(op, s, names):
+    for name in names:
+        setattr(op, name, getattr(s, name))
+    if s.use_scene_range:
+        op.frame_start = op.frame_end = -1
 
 
 class POSETWEEN_PT_panel(bpy.types.Panel):
@@ -106,20 +151,40 @@ class POSETWEEN_PT_panel(bpy.types.Panel):
 
     def draw(self, context):
         s = context.scene.posetween
-        col = self.layout.column()
-        for name in SHARED:
-            col.prop(s, name)
-        op = col.operator(POSETWEEN_OT_tween.bl_idname)
-        for name in SHARED:
-            setattr(op, name, getattr(s, name))
-        col.separator()
-        col.prop(s, "start")
-        col.prop(s, "keys")
-        col.prop(s, "match_parts")
-        op = col.operator(POSETWEEN_OT_tween_collections.bl_idname)
-        for name in SHARED + ("start", "keys", "match_parts"):
-            setattr(op, name, getattr(s, name))
-        col.separator()
+        layout = self.layout
+        layout.use_property_split = True
+        layout.use_property_decorate = False
+        col = layout.column()
+        col.prop(s, "use_scene_range")
+        frames = col.column(align=True)
+        if s.use_scene_range:  # the scene's own range, shown (and edited) here
+            frames.prop(context.scene, "frame_start", text="Start")
+            frames.prop(context.scene, "frame_end", text="End")
+        else:
+            frames.prop(s, "frame_start")
+            frames.prop(s, "frame_end")
+        for name in SHARED[2:]:
+            col.prop(s, name, text=LABELS[name])
+        op = col.operator(POSETWEEN_OT_tween.bl_idname, icon="ANIM")
+        pass_settings(op, s, SHARED)
+
+        box = layout.box()
+        box.label(text="Collections of parts")
+        col = box.column()
+        col.prop_search(s, "start", bpy.data, "collections", text="Start")
+        col.prop_search(s, "end", bpy.data, "collections", text="Key")
+        col.prop(s, "more_keys", text="More keys")
+        col.prop(s, "match_parts", text="Parts by")
+        reason = core.collections_reason(s.start, key_names(s))
+        row = col.row()
+        row.enabled = reason is None
+        op = row.operator(POSETWEEN_OT_tween_collections.bl_idname, icon="OUTLINER_COLLECTION")
+        pass_settings(op, s, SHARED + ("start", "match_parts"))
+        op.keys = ",".join(key_names(s))
+        if reason:
+            col.label(text=reason, icon="INFO")
+
+        col = layout.column()
         col.prop(s, "t", slider=True)
         if s.slider_message:
             col.label(text=s.slider_message, icon="ERROR")

@@ -211,11 +211,12 @@ def errors_leave_the_scene_as_it_was():
     code, err, _, paths = cli([world_vertices(a), world_vertices(c)], faces, "bent", "-n", 5, "--match", "index")
     assert code == 1
     expected = err.strip().replace("tween_cli: error: ", "").replace(paths[0], "A").replace(paths[1], "C")
+    expected = expected.replace("(--tolerance to relax)", "(Tolerance to relax)")  # the hint names the panel's field
     assert said == expected, (said, expected)
     assert "not a rigid motion" in said
     # too few objects, a symmetric shape under geometry matching
     select(a, [])
-    assert "select at least two mesh objects" in refused()
+    assert "select a second mesh: the pose START moves to" in refused()
     cube = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
     cf = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
     k0, k1 = make("Cube", cube, cf), make("Cube.001", np.array(cube) + 3, cf)

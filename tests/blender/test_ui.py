@@ -55,6 +55,18 @@ def checks():
             assert cube.animation_data is None or cube.animation_data.action is None, "undo kept the keys"
             assert not bpy.data.objects[end_name].hide_get(), "undo kept END hidden"
             passed += 1
+            # an operator that cannot run is greyed out (poll false, its reason on hover)
+            bpy.ops.object.select_all(action="DESELECT")
+            cube.select_set(True)
+            bpy.context.view_layer.objects.active = cube
+            assert not bpy.ops.posetween.tween.poll(), "tween with one object selected"
+            assert not bpy.ops.posetween.tween_collections.poll(), "tween_collections with one collection"
+            bpy.data.collections.new("Second")
+            assert bpy.ops.posetween.tween_collections.poll()
+            bpy.data.collections.remove(bpy.data.collections["Second"])
+            # the panel shows the scene's frame range, not -1
+            assert bpy.context.scene.posetween.use_scene_range
+            passed += 1
             # the panel, for the README
             cube.select_set(True)
             bpy.data.objects[end_name].select_set(True)
