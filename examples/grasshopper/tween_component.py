@@ -21,10 +21,18 @@ t outside [0, 1], meshes of different vertex counts and poses that are not
 one rigid motion (relative tolerance 1e-4 of START's bounding-box diagonal,
 tween_cli's) give the component's error, never a wrong mesh.
 
-Vertices cross from RhinoCommon to numpy in bulk (Mesh.Vertices.ToFloatArray
-and one Marshal.Copy); under rhino3dm (the tests' stand-in for RhinoCommon,
-which has no bulk accessor) they are read point by point.
+Vertices cross from RhinoCommon in bulk and are not copied on the way:
+Mesh.Vertices.ToFloatArray() gives a .NET float[], which is pinned
+(GCHandle.Alloc(..., GCHandleType.Pinned)) and read in place by numpy and
+posetween (through ctypes, into libposetween_c) while the plan is made; no
+per-point loop, no Marshal.Copy. The motion is rigid, so the output is START
+duplicated and transformed by the plan's Transform (no vertex write-back).
+Under rhino3dm (the tests' stand-in for RhinoCommon, which has no bulk
+accessor) vertices are read point by point.
 """
+import contextlib
+import ctypes
+
 import numpy as np
 
 import posetween as pt
@@ -34,18 +42,30 @@ class ComponentError(Exception):
     """The component's error message (shown in red on the component)."""
 
 
-def vertices_of(mesh, name):
-    """A mesh's vertices as an (N, 3) float64 array."""
+@contextlib.contextmanager
+def pinned(floats):
+    """A .NET float[] (System.Single[]) seen in place as an (N, 3) float32 array while
+    the block runs: the array is pinned, so that the garbage collector cannot move it."""
+    from System.Runtime.InteropServices import GCHandle, GCHandleType  # pythonnet, in Rhino
+
+    handle = GCHandle.Alloc(floats, GCHandleType.Pinned)
+    try:
+        address = handle.AddrOfPinnedObject().ToInt64()
+        n = len(floats)
+        view = np.ctypeslib.as_array((ctypes.c_float * n).from_address(address)) if n else np.zeros(0, np.float32)
+        yield view.reshape(-1, 3)
+    finally:
+        handle.Free()
+
+
+def vertices_of(mesh, name, stack):
+    """A mesh's vertices as an (N, 3) array: RhinoCommon's in place (pinned for as long
+    as `stack`, a contextlib.ExitStack, is open), rhino3dm's read point by point."""
     if mesh is None:
         raise ComponentError("%s: no mesh" % name)
     vertices = mesh.Vertices
     if hasattr(vertices, "ToFloatArray"):  # RhinoCommon (Rhino 8)
-        import System  # noqa: F401  (pythonnet, in Rhino)
-        from System.Runtime.InteropServices import Marshal
-        floats = vertices.ToFloatArray()
-        out = np.empty(len(floats), dtype=np.float32)
-        Marshal.Copy(floats, 0, System.IntPtr(out.ctypes.data), len(floats))
-        return out.reshape(-1, 3).astype(np.float64)
+        return stack.enter_context(pinned(vertices.ToFloatArray()))
     if hasattr(vertices, "ToPoint3fArray"):  # rhino3dm
         return np.array([(p.X, p.Y, p.Z) for p in vertices.ToPoint3fArray()], dtype=np.float64).reshape(-1, 3)
     raise ComponentError("%s: not a mesh" % name)
@@ -68,20 +88,19 @@ def solve(start, end, t, keys=None, interp=None, ease=None, geometry=None):
         raise ComponentError("t = %s is outside [0, 1]" % t)
     meshes = [start] + list(keys or []) + [end]
     names = ["start"] + ["keys[%d]" % i for i in range(len(keys or []))] + ["end"]
-    poses = [vertices_of(m, n) for m, n in zip(meshes, names)]
-    for p, n in zip(poses[1:], names[1:]):
-        if len(p) != len(poses[0]):
-            raise ComponentError("%s has %d vertices, start has %d: the poses must be the same mesh"
-                                 % (n, len(p), len(poses[0])))
-    try:
-        plan = pt.Plan(poses, frames=len(poses), interp=interp or "linear", ease=ease or "linear", names=names)
-    except pt.Error as e:
-        raise ComponentError(str(e))
+    with contextlib.ExitStack() as stack:
+        poses = [vertices_of(m, n, stack) for m, n in zip(meshes, names)]
+        for p, n in zip(poses[1:], names[1:]):
+            if len(p) != len(poses[0]):
+                raise ComponentError("%s has %d vertices, start has %d: the poses must be the same mesh"
+                                     % (n, len(p), len(poses[0])))
+        try:
+            plan = pt.Plan(poses, frames=len(poses), interp=interp or "linear", ease=ease or "linear", names=names)
+        except pt.Error as e:
+            raise ComponentError(str(e))
     xform = transform_of(plan.pose(float(t) * (len(poses) - 1)), geometry)
-    moved = start.Duplicate()
-    if hasattr(moved, "DuplicateMesh"):
-        moved = start.DuplicateMesh()
-    moved.Transform(xform)
+    moved = start.DuplicateMesh() if hasattr(start, "DuplicateMesh") else start.Duplicate()
+    moved.Transform(xform)  # rigid: START's vertices, normals, UVs and colours carried along
     return moved, xform, plan.rms
 
 

@@ -87,3 +87,71 @@ def test_errors_not_wrong_meshes():
         component.solve(start, end, 0.5, ease="bouncy", geometry=rhino3dm)
     with pytest.raises(component.ComponentError, match="start: no mesh"):
         component.solve(None, end, 0.5, geometry=rhino3dm)
+
+
+NET_CHILD = r"""
+import json, sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+from pythonnet import load
+load("mono")  # Debian's Mono standing in for Rhino 8's .NET
+import System
+import rhino3dm
+import tween_component as component
+
+class NetVertices:
+    # RhinoCommon's MeshVertexList: ToFloatArray gives x0 y0 z0 x1 ... as a System.Single[]
+    def __init__(self, mesh):
+        self.mesh, self.arrays = mesh, []
+    def ToFloatArray(self):
+        pts = [c for p in self.mesh.Vertices.ToPoint3fArray() for c in (p.X, p.Y, p.Z)]
+        a = System.Array[System.Single](pts)
+        self.arrays.append(a)
+        return a
+
+class NetMesh:
+    def __init__(self, mesh):
+        self.mesh, self.Vertices = mesh, NetVertices(mesh)
+    def DuplicateMesh(self):
+        return NetMesh(self.mesh.Duplicate())
+    def Transform(self, x):
+        return self.mesh.Transform(x)
+
+v, faces, end, t = json.loads(sys.stdin.read())
+def make(points):
+    m = rhino3dm.Mesh()
+    for p in points:
+        m.Vertices.Add(*map(float, p))
+    for f in faces:
+        m.Faces.AddFace(*f)
+    return NetMesh(m)
+start = make(v)
+moved, x, rms = component.solve(start, make(end), t, geometry=rhino3dm)
+net = start.Vertices.arrays[0]
+print(json.dumps({"moved": [[p.X, p.Y, p.Z] for p in moved.mesh.Vertices.ToPoint3fArray()],
+                  "start_after": [[p.X, p.Y, p.Z] for p in start.mesh.Vertices.ToPoint3fArray()],
+                  "xform": [[getattr(x, "M%d%d" % (i, j)) for j in range(4)] for i in range(4)],
+                  "rms": rms, "net_type": str(net.GetType()), "net_length": len(net)}))
+"""
+
+
+def test_pinned_dotnet_arrays_under_pythonnet_and_mono():
+    """The RhinoCommon path: vertices as a System.Single[] (ToFloatArray's layout),
+    pinned and read in place; START duplicated and transformed, START itself untouched."""
+    import json
+    import subprocess
+    import sys
+
+    pytest.importorskip("pythonnet")  # in .venv (python/requirements-dev.txt), with Debian's Mono
+    payload = json.dumps([V.tolist(), [list(f) for f in FACES], END.tolist(), 0.4])
+    p = subprocess.run([sys.executable, "-c", NET_CHILD, os.path.join(ROOT, "examples", "grasshopper")],
+                       input=payload, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    got = json.loads(p.stdout.strip().splitlines()[-1])
+    assert got["net_type"] == "System.Single[]" and got["net_length"] == 3 * len(V)
+    f32 = V.astype(np.float32).astype(np.float64)
+    frames = pt.animate([f32, END.astype(np.float32).astype(np.float64)], frames=6)
+    assert np.allclose(got["moved"], frames[2], atol=1e-4)
+    assert np.allclose(got["start_after"], f32, atol=0)  # no write-back into START
+    m = np.array(got["xform"])
+    assert np.allclose(f32 @ m[:3, :3].T + m[:3, 3], got["moved"], atol=1e-4) and got["rms"] < 1e-5
