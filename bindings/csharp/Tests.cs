@@ -88,6 +88,26 @@ static class Tests
         try { Posetween.Posetween.FitRigid(a, new double[9]); Check(false, "lengths differ"); }
         catch (ArgumentException) { Check(true, ""); }
 
+        // The plan (what a C# script component calls): a pose at any t, the vertices, its errors.
+        using (var plan = new Plan(new[] { a, b }, new[] { "--frames=5", "--ease=in-out" }))
+        {
+            Check(plan.Info.Frames == 5 && plan.Info.Bodies == 1 && plan.Info.Vertices == 4, "plan info");
+            Check(MaxDiff(plan.PoseAt(4), x) < 1e-12, "plan pose at the last frame");
+            Check(MaxDiff(plan.PositionsAt(4), b) == 0 && MaxDiff(plan.PositionsAt(0), a) == 0, "plan keys exact");
+            var m = plan.PoseAt(2.5);
+            Check(MaxDiff(Apply(m, a), plan.PositionsAt(2.5)) < 1e-12, "pose and positions agree between frames");
+            Check(plan.Json.Contains("\"bodies\":1"), "plan json");
+            Throws(() => plan.PoseAt(1, 3), Status.BadArgument, "body past the end", "body: 3 is past the 1 bodies");
+        }
+        Throws(() => new Plan(new[] { a, b }, new[] { "--interp=cubic" }), Status.Usage, "bad option", "--interp: 'cubic'");
+        Throws(() => new Plan(new[] { a, bent }), Status.NotRigid, "plan of bent poses", "not a rigid motion");
+        Throws(() => new Plan(new[] { a }), Status.Usage, "one pose", "at least 2 poses");
+        var disposed = new Plan(new[] { a, b });
+        disposed.Dispose();
+        try { disposed.PoseAt(0); Check(false, "disposed plan"); }
+        catch (ObjectDisposedException) { Check(true, ""); }
+        Check(Native.pt_abi_version() == Posetween.Posetween.AbiVersion, "abi version");
+
         // The assignment's 100k-vertex solve through the binding.
         var rng = new Random(1);
         var big = new double[300000];
