@@ -4,7 +4,9 @@
     .venv/bin/python bench/python_bench.py [--fit-bench build/test/bench/fit_bench]
 
 1. posetween.fit_rigid against the numpy Kabsch a user would write (centroids,
-   covariance, SVD, reflection fix), at N = 8 and N = 1e6, float64.
+   covariance, SVD, reflection fix), at N = 8 and N = 1e6, float64; and
+   fit_rigid_batch of 10,000 sets of 8 points against numpy's batched Kabsch
+   (one np.linalg.svd on the (B, 3, 3) stack).
 2. posetween.fit_rigid against the C++ call (fit_bench's bm_posetween<double>
    at N = 1e6, Google Benchmark, run from here), as a ratio.
 3. posetween.tween against tween_cli on the same job (the dragon of
@@ -33,6 +35,37 @@ def kabsch(a, b):
     return r, t, rms
 
 
+def kabsch_batch(a, b):
+    """The numpy Kabsch of B sets at once: (B, 3, 3) covariances, one stacked SVD."""
+    ca, cb = a.mean(axis=1, keepdims=True), b.mean(axis=1, keepdims=True)
+    h = np.einsum("bni,bnj->bij", a - ca, b - cb)
+    u, _, vt = np.linalg.svd(h)
+    v, ut = vt.transpose(0, 2, 1), u.transpose(0, 2, 1)
+    d = np.sign(np.linalg.det(v @ ut))
+    v[:, :, 2] *= d[:, None]
+    r = v @ ut
+    t = cb[:, 0] - np.einsum("bij,bj->bi", r, ca[:, 0])
+    rms = np.sqrt(np.mean(np.sum((np.einsum("bij,bnj->bni", r, a) + t[:, None] - b) ** 2, axis=2), axis=1))
+    return r, t, rms
+
+
+def batch_against_numpy(rng, sets=10000, n=8):
+    """fit_rigid_batch against numpy's stacked-SVD Kabsch (and, for a package without
+    the batched call, a Python loop of fit_rigid)."""
+    a = rng.uniform(-1, 1, size=(sets, n, 3))
+    q = np.linalg.qr(rng.normal(size=(sets, 3, 3)))[0]
+    q *= np.sign(np.linalg.det(q))[:, None, None]
+    b = np.einsum("bij,bnj->bni", q, a) + rng.normal(size=(sets, 1, 3)) + rng.normal(size=a.shape) * 1e-3
+    tn = median_time(lambda: kabsch_batch(a, b), 3)
+    if hasattr(pt, "fit_rigid_batch"):
+        assert np.allclose(pt.fit_rigid_batch(a, b).rotation, kabsch_batch(a, b)[0], atol=1e-9)
+        tp, what = median_time(lambda: pt.fit_rigid_batch(a, b), 3), "posetween.fit_rigid_batch"
+    else:
+        tp, what = median_time(lambda: [pt.fit_rigid(x, y) for x, y in zip(a, b)], 1), "a loop of posetween.fit_rigid"
+    print("%d sets of %d points: %s %10.2f ms   numpy batched Kabsch %10.2f ms   ratio %.1fx"
+          % (sets, n, what, tp * 1e3, tn * 1e3, tn / tp))
+
+
 def median_time(f, number):
     runs = timeit.repeat(f, number=number, repeat=7)
     return float(np.median(runs)) / number
@@ -56,6 +89,7 @@ def main():
         tn = median_time(lambda: kabsch(a, b), number)
         rows.append((n, tp, tn))
         print("N = %-9d posetween.fit_rigid %10.2f us   numpy Kabsch %10.2f us   ratio %.1fx" % (n, tp * 1e6, tn * 1e6, tn / tp))
+    batch_against_numpy(rng)
     if args.fit_bench:
         out = subprocess.run([args.fit_bench, "--benchmark_filter=^bm_posetween<double>/1000000$",
                               "--benchmark_format=json", "--benchmark_repetitions=5",

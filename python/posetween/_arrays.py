@@ -2,6 +2,7 @@
 names the argument and says why (finiteness is the library's to check: it names the
 point)."""
 
+import ctypes
 from typing import Any, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -101,9 +102,15 @@ def pivot_text(pivot: Union[None, str, Any]) -> str:
     return ",".join(repr(float(x)) for x in c)
 
 
-def ptr(a: "np.ndarray[Any, Any]") -> int:
-    data: int = a.ctypes.data
-    return data
+def address(a: "np.ndarray[Any, Any]") -> int:
+    """The address of an array's first element. A writable contiguous array's is read
+    through the buffer protocol (half the cost of ndarray.ctypes: this is most of a small
+    fit's time), any other array's through ndarray.ctypes."""
+    try:
+        return ctypes.addressof(ctypes.c_char.from_buffer(a))
+    except (TypeError, ValueError, BufferError):
+        data: int = a.ctypes.data
+        return data
 
 
 def as_list(a: Any) -> List[Any]:

@@ -36,13 +36,13 @@ class FitResult:
     diagnostics. It maps a source point p to scale * rotation @ p + translation."""
     __slots__ = ("_r",)
 
-    def __init__(self, record: Any) -> None:
+    def __init__(self, record: native.FitRecord) -> None:
         self._r = record
 
     @property
     def matrix(self) -> Doubles:
         """(4, 4) homogeneous matrix: m[:3, :3] = scale * rotation, m[:3, 3] = translation"""
-        m: Doubles = np.array(self._r["matrix"], dtype=np.float64).reshape(4, 4)
+        m: Doubles = np.array(self._r.matrix, dtype=np.float64).reshape(4, 4)
         return m
 
     @property
@@ -53,50 +53,51 @@ class FitResult:
     @property
     def quaternion(self) -> Doubles:
         """(4,) unit quaternion x, y, z, w (scipy's order), w >= 0"""
-        q: Doubles = np.array(self._r["quaternion"], dtype=np.float64)
+        q: Doubles = np.array(self._r.quaternion, dtype=np.float64)
         return q
 
     @property
     def translation(self) -> Doubles:
         """(3,) translation"""
-        t: Doubles = np.array(self._r["translation"], dtype=np.float64)
+        t: Doubles = np.array(self._r.translation, dtype=np.float64)
         return t
 
     @property
     def scale(self) -> float:
         """the uniform scale (1 unless scale=True)"""
-        return float(self._r["scale"])
+        return float(self._r.scale)
 
     @property
     def rms(self) -> float:
         """root mean square distance between the moved source and target, in their units"""
-        return float(self._r["rms"])
+        return float(self._r.rms)
 
     @property
     def max_error(self) -> float:
         """largest such distance"""
-        return float(self._r["max_error"])
+        return float(self._r.max_error)
 
     @property
     def rank(self) -> int:
         """0 (all points coincide), 1 (collinear), 2 (flat) or 3: how well the rotation is determined"""
-        return int(self._r["rank"])
+        return int(self._r.rank)
 
     @property
     def uniqueness(self) -> float:
         """0 when the rotation is not unique; small when barely determined"""
-        return float(self._r["uniqueness"])
+        return float(self._r.uniqueness)
 
     @property
     def status(self) -> str:
         """'ok', or 'degenerate' (rank < 2: the rotation is not determined; the smallest that fits)"""
-        return _STATUS.get(int(self._r["status"]), "error")
+        return _STATUS.get(int(self._r.status), "error")
 
     def __bool__(self) -> bool:
-        return int(self._r["status"]) == native.OK
+        return int(self._r.status) == native.OK
 
     def __repr__(self) -> str:
-        angle = 2 * float(np.arctan2(np.linalg.norm(self._r["quaternion"][:3]), self._r["quaternion"][3]))
+        q = self.quaternion
+        angle = 2 * float(np.arctan2(np.linalg.norm(q[:3]), q[3]))
         return "FitResult(status=%r, rms=%r, angle=%r)" % (self.status, self.rms, angle)
 
 
@@ -112,10 +113,10 @@ class FitBatch:
         return len(self._r)
 
     def __getitem__(self, i: int) -> FitResult:
-        return FitResult(self._r[i])
+        return FitResult(native.FitRecord.from_buffer_copy(self._r[i].tobytes()))
 
     def __iter__(self) -> Iterator[FitResult]:
-        return (FitResult(r) for r in self._r)
+        return (self[i] for i in range(len(self._r)))
 
     @property
     def matrix(self) -> Doubles:
@@ -213,14 +214,14 @@ def fit_rigid(source: ArrayLike, target: ArrayLike, weights: Optional[ArrayLike]
     Raises ValueError for arrays of the wrong shape, of different lengths, or holding NaN.
     """
     a, b = _pair(source, target)
-    w = _weights(weights, [a.shape[0]])
-    out = np.zeros(1, FIT_DTYPE)
-    status = lib.pt_fit(a.ctypes.data, b.ctypes.data, a.shape[0], arrays.stride(a), arrays.stride(b),
-                        native.FLOAT32 if a.dtype == np.float32 else native.FLOAT64,
-                        None if w is None else w.ctypes.data, 1 if scale else 0, out.ctypes.data)
+    held = _weights(weights, [a.shape[0]])  # alive through the call
+    w = None if held is None else arrays.address(held)
+    out = native.FitRecord()
+    status = lib.pt_fit(arrays.address(a), arrays.address(b), a.shape[0], arrays.stride(a), arrays.stride(b),
+                        native.FLOAT32 if a.dtype == np.float32 else native.FLOAT64, w, 1 if scale else 0, byref(out))
     if status not in (native.OK, native.DEGENERATE):
         raise native.fail(status)
-    return FitResult(out[0])
+    return FitResult(out)
 
 
 def _sets(obj: ArrayLike, name: str) -> "np.ndarray[Any, Any]":
