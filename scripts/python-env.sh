@@ -6,9 +6,13 @@
 #                (what Debian's Blender runs), with pytest from PyPI
 #   .venv-py39   pyenv's CPython 3.9 (Rhino 8's), numpy, scipy and pytest from PyPI
 #   .venv-py313  pyenv's CPython 3.13 (Blender 5.1's), the same
-# Assumes scripts/install-deps.sh has run (and pyenv's 3.9 and 3.13, which this
-# kind of machine comes with). Safe to run again (the build is incremental, in
-# build/python).
+# The last two need pyenv's interpreters (this kind of machine and CI come with
+# them; a plain Debian machine does not): without them they are skipped with
+# a message, unless POSETWEEN_REQUIRE_PYENV=1 (CI sets it), which makes their
+# absence an error. The environments made are listed in build/python-envs.txt
+# (scripts/test.sh runs the tests in each).
+# Assumes scripts/install-deps.sh has run. Safe to run again (the build is
+# incremental, in build/python).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 py=/usr/bin/python3   # Debian's: the one Blender embeds (not a pyenv or conda python3 on PATH)
@@ -30,16 +34,27 @@ esac
 .venv-np1/bin/pip install "${pip_quiet[@]}" --force-reinstall --no-deps "$wheel"
 
 # The pyenv interpreters: the newest 3.9.x and 3.13.x under pyenv's root.
+envs=(.venv .venv-np1)
 pyenv_root="${PYENV_ROOT:-$HOME/.pyenv}"
 for minor in 3.9 3.13; do
   interp="$(ls -d "$pyenv_root"/versions/"$minor".*/bin/python"$minor" 2>/dev/null | sort -V | tail -1 || true)"
-  [ -n "$interp" ] || { echo "python-env.sh: no CPython $minor under $pyenv_root/versions (pyenv install $minor)" >&2; exit 1; }
+  if [ -z "$interp" ]; then
+    if [ "${POSETWEEN_REQUIRE_PYENV:-0}" = 1 ]; then
+      echo "python-env.sh: no CPython $minor under $pyenv_root/versions (pyenv install $minor)" >&2
+      exit 1
+    fi
+    echo "python-env.sh: no CPython $minor under $pyenv_root/versions: its environment is skipped"
+    continue
+  fi
   env=".venv-py${minor/./}"
   [ -x "$env/bin/python" ] || "$interp" -m venv "$env"
   "$env/bin/pip" install "${pip_quiet[@]}" numpy scipy pytest
   "$env/bin/pip" install "${pip_quiet[@]}" --force-reinstall --no-deps "$wheel"
+  envs+=("$env")
 done
+mkdir -p build
+printf '%s\n' "${envs[@]}" > build/python-envs.txt
 
-for env in .venv .venv-np1 .venv-py39 .venv-py313; do
+for env in "${envs[@]}"; do
   echo "python-env.sh: $wheel in $env ($("$env/bin/python" -c 'import sys, numpy; print("Python %d.%d.%d" % sys.version_info[:3], "numpy", numpy.__version__)'))"
 done

@@ -24,11 +24,13 @@ cmake --build build/sanitize -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" \
       -LE "consumer|render|dotnet|browser"
 
-# The Python package (scripts/python-env.sh: one py3-none wheel, four environments: Debian 3.11 with numpy 2
-# and with numpy 1.24, pyenv 3.9 and 3.13),
+# The Python package (scripts/python-env.sh: one py3-none wheel in Debian's 3.11 with numpy 2 and with
+# numpy 1.24, and in pyenv's 3.9 and 3.13 where pyenv has them; CI requires them),
 # its tests against tween_cli's own output and scipy, and its stubs.
 bash scripts/python-env.sh
-for venv in .venv .venv-np1 .venv-py39 .venv-py313; do
+mapfile -t venvs < build/python-envs.txt
+for venv in "${venvs[@]}"; do
+  echo "test.sh: the Python package's tests in $venv"
   TWEEN_CLI="$PWD/build/test/tools/tween_cli" "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
 done
 .venv/bin/python -m mypy --strict --cache-dir=/dev/null examples/python/tween_poses.py
