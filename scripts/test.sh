@@ -34,6 +34,7 @@ for venv in "${venvs[@]}"; do
   TWEEN_CLI="$PWD/build/test/tools/tween_cli" "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
 done
 .venv/bin/python -m mypy --strict --cache-dir=/dev/null examples/python/tween_poses.py
+.venv/bin/python -m mypy --strict --cache-dir=/dev/null python/posetween   # the inline hints themselves
 .venv/bin/python examples/python/tween_poses.py build/test/python-example
 
 # The Blender add-on's one zip (the package's wheel inside): both formats

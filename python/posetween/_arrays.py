@@ -107,7 +107,7 @@ def address(a: "np.ndarray[Any, Any]") -> int:
     through the buffer protocol (half the cost of ndarray.ctypes: this is most of a small
     fit's time), any other array's through ndarray.ctypes."""
     try:
-        return ctypes.addressof(ctypes.c_char.from_buffer(a))
+        return ctypes.addressof(ctypes.c_char.from_buffer(a))  # type: ignore[arg-type]
     except (TypeError, ValueError, BufferError):
         data: int = a.ctypes.data
         return data

@@ -48,7 +48,8 @@ class FitResult:
     @property
     def rotation(self) -> Doubles:
         """(3, 3) rotation matrix, acting on column vectors"""
-        return _rotations(self.quaternion[None, :])[0]
+        r: Doubles = _rotations(self.quaternion[None, :])[0]
+        return r
 
     @property
     def quaternion(self) -> Doubles:

@@ -156,7 +156,7 @@ def last_error() -> str:
 _CLASSES = {USAGE: UsageError, INPUT: InputError, NOT_RIGID: InputError, OUTPUT: OutputError, INTERNAL: Error}
 
 
-def fail(status: int, hint: Optional[Callable[[str], str]] = None) -> Exception:
+def fail(status: int, hint: Optional[Callable[[str], str]] = None) -> BaseException:
     """The exception of a failed call (the message: the library's, for this thread)."""
     message = last_error()
     if hint:
