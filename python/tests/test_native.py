@@ -46,6 +46,18 @@ def test_a_missing_or_foreign_library_is_a_clear_import_error(tmp_path):
     assert "Segmentation" not in p.stderr
 
 
+def test_an_abi_mismatch_is_a_clear_import_error(tmp_path):
+    """Python files of one version beside the library of another: refused at import."""
+    copy = tmp_path / "posetween"
+    shutil.copytree(PACKAGE, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    native = (copy / "_native.py").read_text()
+    assert "\nABI_VERSION = 2\n" in native
+    (copy / "_native.py").write_text(native.replace("\nABI_VERSION = 2\n", "\nABI_VERSION = 3\n"))
+    p = _import_in(str(tmp_path))
+    assert p.returncode != 0 and "ImportError" in p.stderr
+    assert "has ABI version 2, this package needs 3" in p.stderr and str(copy / LIBRARY) in p.stderr
+
+
 def test_fit_rigid_batch_is_fit_rigid_per_set():
     rng = np.random.default_rng(3)
     a = rng.normal(size=(50, 8, 3))
