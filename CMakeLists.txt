@@ -27,6 +27,10 @@ option(POSETWEEN_BUILD_PYTHON "Build the Python package posetween (libposetween_
 option(POSETWEEN_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark and Eigen)" OFF)
 option(POSETWEEN_INSTALL "Generate posetween's install rules" ${_pt_top})
 option(POSETWEEN_BUILD_FUZZERS "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
+# OpenMesh's Core and tinygltf compiled here from Debian's sources (the fuzz
+# build's instrumented copies, and the Windows cross build's static ones:
+# Debian has no mingw packages of them) instead of Debian's libraries.
+option(POSETWEEN_SOURCE_DEPS "Compile OpenMesh Core (POSETWEEN_OPENMESH_SOURCE) and tinygltf from source" ${POSETWEEN_BUILD_FUZZERS})
 option(POSETWEEN_WERROR "Treat warnings as errors in posetween's own targets" OFF)
 
 include(GNUInstallDirs)
@@ -71,7 +75,7 @@ endif()
 if(POSETWEEN_BUILD_TOOLS AND NOT POSETWEEN_BUILD_SCENE)
   message(FATAL_ERROR "POSETWEEN_BUILD_TOOLS needs POSETWEEN_BUILD_SCENE (tween_cli is a front end of posetween::scene)")
 endif()
-if(POSETWEEN_BUILD_FUZZERS)
+if(POSETWEEN_BUILD_FUZZERS OR POSETWEEN_SOURCE_DEPS)
   add_subdirectory(fuzz/deps)
 endif()
 if(POSETWEEN_BUILD_SCENE)
@@ -91,13 +95,15 @@ if(POSETWEEN_BUILD_PYTHON)
 endif()
 # The fuzz targets: as libFuzzer binaries in the fuzz build, otherwise as
 # replay tests of their corpora and regressions.
-if(POSETWEEN_BUILD_TOOLS AND (POSETWEEN_BUILD_FUZZERS OR POSETWEEN_BUILD_TESTS))
+# A cross build (Windows, scripts/build-windows.sh) tests the C ABI and
+# tween_cli under Wine; the unit, fuzz-replay and CLI suites run natively.
+if(POSETWEEN_BUILD_TOOLS AND (POSETWEEN_BUILD_FUZZERS OR POSETWEEN_BUILD_TESTS) AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(fuzz)
 endif()
 if(POSETWEEN_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
-if(POSETWEEN_BUILD_TESTS)
+if(POSETWEEN_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(tests)
 endif()
 if(POSETWEEN_BUILD_BENCHMARKS)

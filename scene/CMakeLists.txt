@@ -9,7 +9,7 @@
 #   src/common what several stages share (formats by extension, numbers)
 # Its public headers are include/posetween/scene/*.hpp; OpenMesh, tinygltf,
 # draco and nlohmann stay private.
-if(NOT POSETWEEN_BUILD_FUZZERS)
+if(NOT POSETWEEN_SOURCE_DEPS)
   find_package(OpenMesh REQUIRED)
   find_package(TinyGLTF REQUIRED)
   set(TWEEN_OPENMESH OpenMeshCore)
@@ -35,7 +35,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
   VERBATIM)
 
 add_library(posetween_scene STATIC
-  src/common/formats.cpp src/common/console.cpp src/common/text_encoding.cpp
+  src/common/formats.cpp src/common/console.cpp src/common/text_encoding.cpp src/common/files.cpp
   src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
   src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp src/read/gltf_draco.cpp
   src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp

@@ -16,6 +16,11 @@
 #include <string>
 #include <vector>
 
+#ifdef _WIN32
+#include <windows.h>
+#include <shellapi.h>
+#endif
+
 #include <posetween/scene/command_line.hpp>
 #include <posetween/scene/interrupts.hpp>
 #include <posetween/scene/job.hpp>
@@ -66,13 +71,37 @@ int run_and_report(const ps::command_line& s) {
   return code;
 }
 
+/// The arguments as UTF-8: on Linux argv itself; on Windows the process's
+/// wide command line (argv is in the ANSI code page there, and a file called
+/// Jérôme.obj would not survive it).
+std::vector<std::string> utf8_arguments(int argc, char** argv) {
+#ifdef _WIN32
+  (void)argc, (void)argv;
+  int n = 0;
+  wchar_t** wide = ::CommandLineToArgvW(::GetCommandLineW(), &n);
+  std::vector<std::string> out;
+  for (int i = 1; wide && i < n; ++i) {
+    const int bytes = ::WideCharToMultiByte(CP_UTF8, 0, wide[i], -1, nullptr, 0, nullptr, nullptr);
+    std::string s(std::size_t(bytes > 0 ? bytes - 1 : 0), '\0');
+    if (bytes > 1) ::WideCharToMultiByte(CP_UTF8, 0, wide[i], -1, s.data(), bytes, nullptr, nullptr);
+    out.push_back(std::move(s));
+  }
+  ::LocalFree(wide);
+  return out;
+#else
+  return std::vector<std::string>(argv + 1, argv + argc);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef SIGXFSZ
   std::signal(SIGXFSZ, SIG_IGN);      // a file-size limit becomes a write error we report
+#endif
   ps::watch_interrupts("tween_cli");  // before any thread: see interrupts.hpp
 
-  std::vector<std::string> args(argv + 1, argv + argc);
+  const std::vector<std::string> args = utf8_arguments(argc, argv);
   ps::command_line s;
   try {
     s = ps::parse_command_line(args);

@@ -91,6 +91,8 @@ int fit_typed(const T* a, const T* b, std::size_t n, std::size_t sa, std::size_t
     if (ib >= 0) return fail(PT_NON_FINITE, "target: point " + std::to_string(ib) + " holds a NaN or an infinity");
     return fail(PT_NON_FINITE, "source: the fit overflows (coordinates near the largest double)");
   }
+  if (r.status == fit_status::too_few_points)  // every weight 0
+    return fail(PT_TOO_FEW_POINTS, "weights: all are 0: a fit needs at least one point of positive weight");
   if (r.status != fit_status::ok && r.status != fit_status::degenerate)
     return fail(PT_INTERNAL, std::string("source: cannot fit: ") + posetween::to_string(r.status));
   fill(r, *out);

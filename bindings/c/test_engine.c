@@ -91,6 +91,10 @@ static void test_fit(const double x[16]) {
   CHECK(pt_fit(five, five, 5, 2, 0, PT_FLOAT64, NULL, 0, &s) == PT_BAD_ARGUMENT && SAYS("stride"));
   w[2] = -1;
   CHECK(pt_fit(five, five, 5, 0, 0, PT_FLOAT64, w, 0, &s) == PT_BAD_ARGUMENT && SAYS("weights: must not be negative"));
+  {
+    const double none[5] = {0, 0, 0, 0, 0};
+    CHECK(pt_fit(five, five, 5, 0, 0, PT_FLOAT64, none, 0, &s) == PT_TOO_FEW_POINTS && SAYS("weights: all are 0"));
+  }
   CHECK(memcmp(sentinel, s.matrix, sizeof sentinel) == 0);
   /* a line: degenerate, written, rank 1 */
   {

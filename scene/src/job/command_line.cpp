@@ -104,14 +104,15 @@ const char* const description =
     "  tween_cli start.glb end.glb -n 60 -o anim.html   (open it in any browser)\n"
     "  tween_cli a.obj b.obj c.obj -n 90 -o anim.glb --interp smooth --key-frames 0,30,89\n";
 
-/// CLI11 parses argv; it keeps the arguments' order with a program name
-/// in front. Its ParseErrors become usage_error; --help and --version
-/// give their text.
+/// CLI11 parses the arguments as given (its vector form takes them last
+/// first; its argv form would read the process's own command line on
+/// Windows). Its ParseErrors become usage_error; --help and --version give
+/// their text.
 bool parse_into(CLI::App& app, const std::vector<std::string>& args, std::string* exit_text) {
-  std::vector<const char*> argv{"tween_cli"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  app.allow_windows_style_options(false);  // CLI11's default on Windows: /path would be an option there
   try {
-    app.parse(int(argv.size()), argv.data());
+    app.parse(reversed);
   } catch (const CLI::Success& e) {
     if (!exit_text) throw usage_error(e.what());
     std::ostringstream out, err;

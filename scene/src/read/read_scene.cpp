@@ -3,14 +3,18 @@
 
 #include <posetween/scene/read.hpp>
 
+#ifndef _WIN32
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#endif
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
+#include "common/files.hpp"
 #include "read/readers.hpp"
 
 namespace posetween::scene {
@@ -18,6 +22,33 @@ namespace readers {
 
 void fail(const std::string& path, const std::string& why) { throw io_error(path + ": " + why); }
 
+#ifdef _WIN32
+// Windows: through std::filesystem and a stream opened with the wide API
+// (the path is UTF-8 text); no FIFOs, devices or sockets to tell apart.
+std::uint64_t regular_file_size(const std::string& path) {
+  std::error_code ec;
+  const auto p = files::path_of(path);
+  const auto st = std::filesystem::status(p, ec);
+  if (st.type() == std::filesystem::file_type::not_found) fail(path, "no such file");
+  if (ec) fail(path, "cannot open: " + ec.message());
+  if (std::filesystem::is_directory(st)) fail(path, "is a directory, not a mesh file");
+  if (!std::filesystem::is_regular_file(st)) fail(path, "is not a regular file");
+  const auto size = std::filesystem::file_size(p, ec);
+  if (ec) fail(path, "cannot open: " + ec.message());
+  return std::uint64_t(size);
+}
+
+std::string read_bytes(const std::string& path, std::uint64_t size) {
+  std::ifstream in(files::path_of(path), std::ios::binary);
+  if (!in) fail(path, std::string("cannot open: ") + std::strerror(errno));
+  std::string bytes(std::size_t(size), '\0');
+  in.read(bytes.data(), std::streamsize(bytes.size()));
+  const std::size_t got = std::size_t(in.gcount());
+  if (got < bytes.size())
+    fail(path, "changed while being read: " + std::to_string(got) + " bytes, not " + std::to_string(size));
+  return bytes;
+}
+#else
 std::uint64_t regular_file_size(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
@@ -59,6 +90,7 @@ std::string read_bytes(const std::string& path, std::uint64_t size) {
     fail(path, "changed while being read: " + std::to_string(got) + " bytes, not " + std::to_string(size));
   return bytes;
 }
+#endif
 
 }  // namespace readers
 

@@ -1,5 +1,7 @@
 #include "write/output_files.hpp"
 
+#include "common/files.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -10,8 +12,6 @@
 #include <system_error>
 #include <vector>
 
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace posetween::scene {
 namespace {
@@ -107,7 +107,7 @@ void output_set::abandon_all() noexcept {
 void output_set::plan(const std::vector<std::string>& finals) {
   std::shared_lock lock(gate());
   for (const auto& f : finals) {
-    const fs::path path(f);
+    const fs::path path = files::path_of(f);
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::exists(dir, ec)) {
@@ -116,20 +116,21 @@ void output_set::plan(const std::vector<std::string>& finals) {
       for (fs::path d = dir; !d.empty() && !fs::exists(d, ec); d = d.parent_path()) missing.push_back(d);
       for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
         if (!fs::create_directory(*it, ec) && ec)
-          throw output_error(f + ": cannot create directory '" + it->string() + "': " + ec.message());
-        created_dirs_.push_back(it->string());
+          throw output_error(f + ": cannot create directory '" + files::text_of(*it) + "': " + ec.message());
+        created_dirs_.push_back(files::text_of(*it));
       }
     } else if (!fs::is_directory(dir, ec)) {
-      throw output_error(f + ": '" + dir.string() + "' is not a directory");
+      throw output_error(f + ": '" + files::text_of(dir) + "' is not a directory");
     }
     if (fs::is_directory(path, ec)) throw std::invalid_argument("'" + f + "' is a directory");
     for (const auto& in : inputs_)
-      if (fs::exists(path, ec) && fs::equivalent(path, in, ec))
+      if (fs::exists(path, ec) && fs::equivalent(path, files::path_of(in), ec))
         throw std::invalid_argument("output '" + f + "' is the input '" + in + "'; refusing to overwrite it");
     entry e;
     e.final_path = f;
     e.existed = fs::exists(path, ec);
-    e.temp_path = (dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+    e.temp_path = files::text_of(dir / files::path_of("." + files::text_of(path.filename()) + ".tmp-" +
+                                                      std::to_string(files::process_id())));
     entries_.push_back(std::move(e));
   }
 }
@@ -143,14 +144,14 @@ void output_set::write_with(std::size_t i, const std::function<void(const sink& 
   int fd = -1;
   {
     std::shared_lock lock(gate());
-    fd = ::open(e.temp_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    fd = files::create_for_writing(e.temp_path);
     if (fd < 0) throw output_error(e.final_path + ": cannot create: " + reason(errno));
     e.written = true;  // from here on a rollback removes it
   }
   struct closer {
     int fd;
     ~closer() {
-      if (fd >= 0) ::close(fd);
+      if (fd >= 0) files::close_file(fd);
     }
   } file{fd};
   produce([&](std::string_view bytes) {
@@ -158,18 +159,15 @@ void output_set::write_with(std::size_t i, const std::function<void(const sink& 
     const char* p = bytes.data();
     std::size_t left = bytes.size();
     while (left > 0) {
-      const ssize_t n = ::write(fd, p, left);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        throw output_error(e.final_path + ": write failed: " + reason(errno));
-      }
+      const long long n = files::write_some(fd, p, left);
+      if (n < 0) throw output_error(e.final_path + ": write failed: " + reason(errno));
       p += n;
       left -= std::size_t(n);
     }
   });
   std::shared_lock lock(gate());
   file.fd = -1;
-  if (::close(fd) != 0) throw output_error(e.final_path + ": write failed: " + reason(errno));
+  if (files::close_file(fd) != 0) throw output_error(e.final_path + ": write failed: " + reason(errno));
 }
 
 void output_set::commit() {
@@ -177,10 +175,10 @@ void output_set::commit() {
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     entry& e = entries_[i];
     if (!e.written) continue;
-    if (::rename(e.temp_path.c_str(), e.final_path.c_str()) != 0) {
+    if (files::rename_over(e.temp_path, e.final_path) != 0) {
       const int err = errno;
       for (std::size_t j = 0; j < i; ++j)  // undo this run's new files
-        if (!entries_[j].existed) ::unlink(entries_[j].final_path.c_str());
+        if (!entries_[j].existed) files::remove_file(entries_[j].final_path);
       rollback_locked();
       throw output_error(e.final_path + ": cannot move into place: " + reason(err));
     }
@@ -196,12 +194,12 @@ void output_set::rollback() noexcept {
 
 void output_set::rollback_locked() noexcept {
   for (auto& e : entries_) {
-    if (e.written) ::unlink(e.temp_path.c_str());
+    if (e.written) files::remove_file(e.temp_path);
     e.written = false;
   }
   for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) {
     std::error_code ec;
-    fs::remove(*it, ec);  // only succeeds if empty: never removes anything else
+    fs::remove(files::path_of(*it), ec);  // only succeeds if empty: never removes anything else
   }
   created_dirs_.clear();
 }
