@@ -3,11 +3,13 @@
 #include <cctype>
 #include <filesystem>
 
+#include "common/files.hpp"
+
 namespace posetween::scene {
 
 namespace {
 std::string extension_of(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
+  std::string ext = files::text_of(files::path_of(path).extension());
   for (auto& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   return ext;
 }

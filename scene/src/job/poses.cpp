@@ -7,6 +7,7 @@
 #include <posetween/fit.hpp>
 #include <posetween/scene/options.hpp>
 
+#include "common/files.hpp"
 #include "match/match_geometry.hpp"
 #include "match/parts.hpp"
 #include "common/formats.hpp"
@@ -122,7 +123,7 @@ struct paired_pose {
 
 paired_pose pair_pose(const job& j, const poses& out, const scene_data& pose, std::size_t i) {
   paired_pose p;
-  p.parts = parts_of(pose, j.parts, std::filesystem::path(j.inputs[i]).stem().string());
+  p.parts = parts_of(pose, j.parts, files::text_of(files::path_of(j.inputs[i]).stem()));
   const double tolerance = j.tolerance * bbox_diagonal(out.start.geometry.positions);
   const scene_parts a{out.start, out.parts, j.inputs[0]}, b{pose, p.parts, j.inputs[i]};
   if (j.match == vertex_matching::geometry && j.match_parts == part_matching::nearest)
@@ -167,7 +168,7 @@ poses match_poses(const job& j, const teller& say, const std::function<scene_dat
     if (i > 0) out.nodes.push_back(pose.nodes);
     if (i == 0) {
       out.start = std::move(pose);
-      out.parts = parts_of(out.start, j.parts, std::filesystem::path(j.inputs[0]).stem().string());
+      out.parts = parts_of(out.start, j.parts, files::text_of(files::path_of(j.inputs[0]).stem()));
       // From here the parts are out.parts; START's own go (a whole part is
       // two index lists as long as the mesh: 120 MB at 10M vertices).
       std::vector<part>().swap(out.start.parts);

@@ -1,5 +1,6 @@
 // The double-precision scans of double_coordinates.hpp.
 
+#include "common/files.hpp"
 #include "read/double_coordinates.hpp"
 
 #include <cctype>
@@ -12,7 +13,7 @@ namespace posetween::scene {
 
 /// The vertices of an ASCII OFF file, parsed in double.
 std::vector<vec3d> scan_off(const std::string& path, std::uint64_t count) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(files::path_of(path), std::ios::binary);
   std::vector<vec3d> out;
   std::string line;
   int header = 0;  // "OFF", then the counts line
@@ -39,7 +40,7 @@ std::vector<vec3d> scan_off(const std::string& path, std::uint64_t count) {
 }
 
 std::optional<std::string> non_finite_word(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(files::path_of(path), std::ios::binary);
   std::string word;
   while (in >> word) {
     std::string w = word;

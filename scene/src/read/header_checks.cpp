@@ -1,5 +1,6 @@
 // The header checks of header_checks.hpp.
 
+#include "common/files.hpp"
 #include "read/header_checks.hpp"
 
 #include <algorithm>
@@ -18,7 +19,7 @@ namespace posetween::scene {
 using readers::fail;
 
 std::string head_of(const std::string& path, std::size_t max) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(files::path_of(path), std::ios::binary);
   std::string s(max, '\0');
   in.read(&s[0], std::streamsize(max));
   s.resize(std::size_t(in.gcount()));

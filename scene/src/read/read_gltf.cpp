@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "common/files.hpp"
 #include "read/gltf_draco.hpp"
 #include "read/readers.hpp"
 
@@ -204,7 +205,7 @@ tinygltf::Model load_model(const std::string& path, std::uint64_t size) {
   loader.SetFsCallbacks(fs);
   tinygltf::Model model;
   std::string err, warn;
-  std::string dir = std::filesystem::path(path).parent_path().string();
+  std::string dir = files::text_of(files::path_of(path).parent_path());
   if (dir.empty()) dir = ".";
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(input.data()),
                                                        unsigned(input.size()), dir)

@@ -15,6 +15,7 @@
 #include <limits>
 #include <string_view>
 
+#include "common/files.hpp"
 #include "common/text_encoding.hpp"
 #include "read/double_coordinates.hpp"
 #include "read/readers.hpp"
@@ -72,7 +73,7 @@ bool parse_corner(const char* b, const char* e, corner& c) {
 /// file whose faces join vertices of different blocks is one part.
 std::vector<part> obj_parts(const std::string& path, const obj_scan& scan, const mesh& m,
                             std::vector<std::string>& warnings) {
-  const std::string stem = std::filesystem::path(path).stem().string();
+  const std::string stem = files::text_of(files::path_of(path).stem());
   const bool objects = std::any_of(scan.blocks.begin(), scan.blocks.end(), [](const obj_block& b) { return b.kind == 'o'; });
   std::vector<obj_block> blocks;
   for (const auto& b : scan.blocks)

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <map>
@@ -17,6 +18,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "common/files.hpp"
 #include "read/double_coordinates.hpp"
 #include "read/header_checks.hpp"
 #include "read/readers.hpp"
@@ -129,14 +131,33 @@ void load(const std::string& path, mesh_format format, const declared_counts& co
   if (format == mesh_format::off) {
     std::string text;
     {
-      std::ifstream file(path, std::ios::binary);
+      std::ifstream file(files::path_of(path), std::ios::binary);
       text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     }
     std::istringstream in(off_for_openmesh(path, text, counts));
     std::string().swap(text);
     ok = OpenMesh::IO::read_mesh(m, in, ".off", opt);
   } else {
+#ifdef _WIN32
+    // OpenMesh opens a path narrowly (the ANSI code page): give it a stream
+    // opened with the wide API, and decide binary or ASCII as its
+    // check_stl_type does (binary when the size is 84 + 50 x the header's
+    // triangle count).
+    std::ifstream file(files::path_of(path), std::ios::binary);
+    char head[84] = {};
+    file.read(head, sizeof head);
+    const bool whole_header = file.gcount() == std::streamsize(sizeof head);
+    file.clear();
+    file.seekg(0);
+    std::uint32_t n = 0;
+    std::memcpy(&n, head + 80, 4);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(files::path_of(path), ec);
+    if (whole_header && !ec && size == 84 + 50 * std::uint64_t(n)) opt += OpenMesh::IO::Options::Binary;
+    ok = OpenMesh::IO::read_mesh(m, file, ".stl", opt);
+#else
     ok = OpenMesh::IO::read_mesh(m, path, opt);
+#endif
   }
   if (!ok) fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
 }
@@ -279,7 +300,7 @@ scene_data read_openmesh(const std::string& path, mesh_format format, std::uint6
     out.warnings.push_back(std::to_string(vm.duplicates) +
                            " vertices of non-manifold or inconsistently oriented faces were merged back");
   check_counts(path, promised, out.geometry);
-  out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
+  out.parts = {whole_part(out.geometry, files::text_of(files::path_of(path).stem()))};
   restore_double_precision(path, format, out.geometry);
   return out;
 }

@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 
+#include "common/files.hpp"
 #include "read/header_checks.hpp"
 #include "read/readers.hpp"
 
@@ -331,7 +332,7 @@ scene_data read_ply(const std::string& path, std::uint64_t size) {
     fail(path, "'" + b.token.substr(0, 40) + "' is not " + b.expected + ", as the header promises");
   }
   }
-  out.parts = {whole_part(out.geometry, std::filesystem::path(path).stem().string())};
+  out.parts = {whole_part(out.geometry, files::text_of(files::path_of(path).stem()))};
   return out;
 }
 

@@ -105,7 +105,7 @@ std::pair<mesh_format, std::uint64_t> check_file(const std::string& path) {
   const std::uint64_t size = readers::regular_file_size(path);
   const auto format = format_of(path);
   if (!format)
-    fail(path, "unsupported format '" + fs::path(path).extension().string() +
+    fail(path, "unsupported format '" + files::text_of(files::path_of(path).extension()) +
                    "' (supported: .obj .off .ply .stl .gltf .glb)");
   if (size == 0) fail(path, "empty file");
   return {*format, size};

@@ -14,6 +14,7 @@
 
 #include <posetween/quat.hpp>
 
+#include "common/files.hpp"
 #include "write/gltf_file.hpp"
 
 namespace posetween::scene {
@@ -25,7 +26,7 @@ using json = nlohmann::json;
 [[noreturn]] void fail(const std::string& path, const std::string& why) { throw io_error(path + ": " + why); }
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(files::path_of(path), std::ios::binary);
   if (!in) fail(path, "cannot read it again to write the animation");
   std::stringstream s;
   s << in.rdbuf();
@@ -373,7 +374,7 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   if (self_contained && !binary) throw std::logic_error("encode_gltf_scene: a self-contained glTF is a GLB");
   document d = load(start_path);
   json& doc = d.doc;
-  const fs::path start_dir = fs::path(start_path).parent_path();
+  const fs::path start_dir = files::path_of(start_path).parent_path();
   if (!self_contained) relocate_uris(doc, start_dir, fs::absolute(output_path).parent_path());
   for (const char* key : {"accessors", "bufferViews", "buffers", "animations"})
     if (!doc.contains(key)) doc[key] = json::array();

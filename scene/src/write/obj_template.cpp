@@ -7,6 +7,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "common/files.hpp"
 #include "common/text_encoding.hpp"
 
 namespace posetween::scene {
@@ -58,10 +59,10 @@ void obj_template::attach_normals(const std::string& l, std::size_t from, std::s
 }
 
 obj_template::obj_template(const std::string& start_path, std::size_t vertices, const std::string& output_path) {
-  std::ifstream file(start_path, std::ios::binary);
+  std::ifstream file(files::path_of(start_path), std::ios::binary);
   if (!file) throw io_error(start_path + ": cannot read it again to write the frames");
   std::istringstream in(as_utf8(start_path, std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>())));
-  const fs::path from = fs::path(start_path).parent_path();
+  const fs::path from = files::path_of(start_path).parent_path();
   const fs::path to = fs::absolute(output_path).parent_path();
   std::string l;
   std::size_t v = 0;

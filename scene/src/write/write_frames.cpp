@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "common/files.hpp"
 #include "write/encode_gltf.hpp"
 #include "write/encode_gltf_scene.hpp"
 #include "write/gltf_file.hpp"
@@ -288,7 +289,7 @@ output_spec make_output_spec(const std::string& path) {
   spec.format = *format;
   if (!spec.pattern && !is_gltf(*format))
     throw usage_error("-o '" + path + "': a " + name_of(*format) + " output needs a frame pattern such as frames/frame_%04d" +
-                      std::filesystem::path(path).extension().string() +
+                      files::text_of(files::path_of(path).extension()) +
                       " (one file per frame); only .glb/.gltf hold a whole animation");
   return spec;
 }
