@@ -258,6 +258,12 @@ class frames(cli_case):
         tris = mf.read_stl_binary(self.path("s", "f01.stl"))
         self.assertEqual(len(tris), 2 * len(self.faces))  # quads fan-split
         close(tris[0], want[[self.faces[0][0], self.faces[0][1], self.faces[0][2]]], atol=FLOAT_TOL)
+        # STL in: no texture coordinates or vertex normals come out of it (OpenMesh's
+        # reader once handed back the requested properties, uninitialised: "vt inf inf")
+        self.assert_ok(self.path("s", "f00.stl"), self.path("s", "f02.stl"), "-n", 2, "-o", self.path("so", "f%d.obj"))
+        lines = open(self.path("so", "f1.obj")).read().splitlines()
+        self.assertFalse([l for l in lines if l.startswith(("vt", "vn"))], "an STL gave texcoords or normals")
+        self.assertTrue([l for l in lines if l.startswith("v ")])
 
     def test_ply_faces_of_more_than_255_corners(self):
         # A 300-gon: its corner count does not fit PLY's usual uchar.

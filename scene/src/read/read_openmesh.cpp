@@ -158,6 +158,14 @@ void load(const std::string& path, mesh_format format, const declared_counts& co
 #else
     ok = OpenMesh::IO::read_mesh(m, path, opt);
 #endif
+    // An STL has neither per-vertex normals nor texture coordinates, but
+    // OpenMesh's STL reader hands back the options it was asked for: the
+    // properties requested above would be taken for the file's, and their
+    // uninitialised values written as "vt inf inf" (found by comparing the
+    // Windows build's frames with Linux's).
+    opt -= OpenMesh::IO::Options::VertexNormal;
+    opt -= OpenMesh::IO::Options::VertexTexCoord;
+    opt -= OpenMesh::IO::Options::FaceTexCoord;
   }
   if (!ok) fail(path, std::string("OpenMesh could not read it as ") + name_of(format));
 }
