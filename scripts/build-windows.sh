@@ -7,7 +7,13 @@
 # (reused when present); the header-only ones (GLM, nlohmann-json, nanoflann,
 # CLI11) through a folder of symlinks to just those headers, never the host's
 # whole /usr/include.
-#   scripts/build-windows.sh [--test]     (--test: ctest under Wine too)
+#   scripts/build-windows.sh [--test]
+# --test: then, under Wine (a prefix in build/windows/wineprefix, headless),
+# the C ABI's tests (ctest, CMAKE_CROSSCOMPILING_EMULATOR) and
+# tests/windows/test_windows.py: tween_cli.exe against the Linux build's
+# tween_cli ($TWEEN_CLI, default build/test/tools/tween_cli) on jobs over
+# every format and option, byte for byte, a non-ASCII user folder, and the
+# same output written twice as a user who is not root.
 # Assumes scripts/install-deps.sh --windows has run (mingw-w64, Wine, the
 # source packages).
 set -euo pipefail
@@ -77,5 +83,9 @@ cp "$win/posetween/tools/tween_cli.exe" "$win/posetween/bindings/c/posetween_c.d
 if [ "$run_tests" -eq 1 ]; then
   export WINEPREFIX="${WINEPREFIX:-$win/wineprefix}" WINEDEBUG=-all
   ctest --test-dir "$win/posetween" --output-on-failure -j "$jobs"
+  TWEEN_CLI="${TWEEN_CLI:-$root/build/test/tools/tween_cli}" TWEEN_CLI_EXE="$win/posetween/tools/tween_cli.exe" \
+  DRACO_ENCODE="${DRACO_ENCODE:-$root/build/test/tests/cli/draco_encode}" \
+    /usr/bin/python3 "$root/tests/windows/test_windows.py"
+  wineserver -k 2>/dev/null || true
 fi
 ls -l dist/windows

@@ -5,15 +5,19 @@
 #   scripts/install-deps.sh --render   also Blender, ffmpeg, Xvfb and Slurm for rendering, the add-on and the farm
 #   scripts/install-deps.sh --fuzz     also clang-14 and Debian's OpenMesh source
 #                                      for scripts/fuzz.sh (enables deb-src)
+#   scripts/install-deps.sh --windows  also mingw-w64 (posix threads) and Wine, for
+#                                      scripts/build-windows.sh (enables deb-src)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 render=0
 fuzz=0
+windows=0
 for arg in "$@"; do
   case "$arg" in
     --render) render=1 ;;
     --fuzz) fuzz=1 ;;
+    --windows) windows=1 ;;
     *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done
@@ -69,12 +73,19 @@ if [ "$render" -eq 1 ]; then
   packages+=(blender ffmpeg xvfb xauth)   # xvfb: the Blender add-on's UI test (undo, the panel's screenshot)
   packages+=(slurm-wlm munge)             # the farm script's tests (a one-node cluster)
 fi
-if [ "$fuzz" -eq 1 ]; then
+if [ "$windows" -eq 1 ]; then
+  # The Windows cross build (the posix thread model, for std::thread) and
+  # Wine to run its tests; its OpenMesh and draco come from Debian's source
+  # packages (below).
+  packages+=(g++-mingw-w64-x86-64-posix wine64 wine dpkg-dev)
+fi
+if [ "$fuzz" -eq 1 ] || [ "$windows" -eq 1 ]; then
   # libFuzzer, ASan and UBSan come with clang's runtime (only Recommended by
   # clang-14, hence named); dpkg-dev unpacks source packages.
-  packages+=(clang-14 libclang-rt-14-dev dpkg-dev)
-  # scripts/fuzz.sh compiles OpenMesh's Core from Debian's source package
-  # (apt-get source), which needs deb-src entries. They are derived from the
+  if [ "$fuzz" -eq 1 ]; then packages+=(clang-14 libclang-rt-14-dev dpkg-dev); fi
+  # scripts/fuzz.sh and scripts/build-windows.sh compile OpenMesh's Core (and
+  # the latter draco) from Debian's source packages (apt-get source), which
+  # need deb-src entries. They are derived from the
   # machine's own deb entries (its mirror or proxy, as configured), never a
   # fixed host: every "Types: deb" stanza of /etc/apt/sources.list.d/*.sources
   # and every "deb" line of /etc/apt/sources.list, as deb-src.

@@ -58,6 +58,13 @@ if command -v blender >/dev/null; then
   fi
 fi
 
+# The Windows cross build (scripts/install-deps.sh --windows: mingw-w64 and
+# Wine; CI installs them): tween_cli.exe and posetween_c.dll, tested under
+# Wine against this build.
+if command -v x86_64-w64-mingw32-g++-posix >/dev/null && command -v wine >/dev/null; then
+  TWEEN_CLI="$PWD/build/test/tools/tween_cli" bash scripts/build-windows.sh --test
+fi
+
 # The farm script on a one-node Slurm cluster (started and stopped by the
 # test, as root), when Slurm, munge and Blender are installed (CI installs them).
 if command -v blender >/dev/null && command -v slurmctld >/dev/null && command -v munged >/dev/null &&

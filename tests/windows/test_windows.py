@@ -208,11 +208,14 @@ class OnlyWindows(unittest.TestCase):
         for a user who is not an administrator (Wine run as root would hide it)."""
         work = tempfile.mkdtemp(prefix="pt-user-")
         try:
-            os.chmod(work, 0o777)
+            import pwd
+            nobody = pwd.getpwnam("nobody")
             for name in ("cube_start.obj", "cube_end.obj"):
                 shutil.copy(os.path.join(DATA, name), work)
             exe = os.path.join(work, "tween_cli.exe")
             shutil.copy(EXE, exe)
+            for f in [work] + [os.path.join(work, n) for n in os.listdir(work)]:
+                os.chown(f, nobody.pw_uid, nobody.pw_gid)  # Wine wants its prefix's parent to be the user's
             env = dict(os.environ, WINEPREFIX=os.path.join(work, "prefix"), HOME=work, WINEDEBUG="-all")
             for out in ("anim.glb", "anim.gltf", "f%d.obj", "anim.html"):
                 for attempt in (1, 2):
