@@ -10,6 +10,8 @@
 #   scripts/build-blender-addon.sh [WHEEL]
 # WHEEL: the package's py3-none wheel (default: scripts/python-env.sh's in
 # dist/ when it is as new as the sources, else one built here).
+# POSETWEEN_WINDOWS_DLL: posetween_c.dll to carry too (the manifest then lists
+# windows-x64 as well).
 # Assumes scripts/install-deps.sh has run (the C++ dependencies).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,6 +35,8 @@ mkdir -p "$stage/_vendor"
 cp blender/posetween_blender/*.py blender/posetween_blender/blender_manifest.toml "$stage/"
 /usr/bin/python3 -m zipfile -e "$wheel" "$stage/_vendor"
 rm -rf "$stage"/_vendor/posetween-*.dist-info
+# The Windows library beside the Linux one (scripts/build-windows.sh sets it).
+if [ -n "${POSETWEEN_WINDOWS_DLL:-}" ]; then cp "$POSETWEEN_WINDOWS_DLL" "$stage/_vendor/posetween/posetween_c.dll"; fi
 printf '"""What the add-on carries: the posetween package and its native library."""\n' > "$stage/_vendor/__init__.py"
 
 # The manifest's version is the project's; its platforms, the libraries carried.

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Cross-builds posetween for Windows x64 with Debian's mingw-w64 and writes
 # dist/windows/: tween_cli.exe and posetween_c.dll, statically linked (each
-# imports only Windows' own DLLs). The dependencies come from Debian's
+# imports only Windows' own DLLs); and, from the Linux wheel, the
+# py3-none-win_amd64 wheel, the Blender add-on zip with both libraries and
+# Rhino 8's package (posetween-<version>-rh8-win.yak). The dependencies come from Debian's
 # sources: OpenMesh's Core and tinygltf compiled into the build
 # (POSETWEEN_SOURCE_DEPS), draco cross-built once into build/windows/deps
 # (reused when present); the header-only ones (GLM, nlohmann-json, nanoflann,
@@ -79,13 +81,32 @@ cmake -S . -B "$win/posetween" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/mingw-w64.cma
       -DPOSETWEEN_BUILD_PYTHON=OFF -DPOSETWEEN_INSTALL=OFF >/dev/null
 cmake --build "$win/posetween" -j "$jobs"
 mkdir -p dist/windows
+rm -f dist/windows/*
 cp "$win/posetween/tools/tween_cli.exe" "$win/posetween/bindings/c/posetween_c.dll" dist/windows/
+
+# The Python wheel for Windows (the Linux wheel's pure-Python package with the
+# DLL: scripts/python-env.sh makes that one), the Blender add-on carrying
+# both libraries, and Rhino 8's package.
+linux_wheel="$(ls -t dist/posetween-*-py3-none-linux_x86_64.whl 2>/dev/null | head -1 || true)"
+if [ -n "$linux_wheel" ]; then
+  version="$(sed -n 's/.*version_string() { return "\([0-9.]*\)".*/\1/p' include/posetween/version.hpp)"
+  /usr/bin/python3 scripts/windows_packages.py wheel "$linux_wheel" dist/windows/posetween_c.dll dist/windows >/dev/null
+  win_wheel="$(ls dist/windows/posetween-*-py3-none-win_amd64.whl)"
+  POSETWEEN_WINDOWS_DLL=dist/windows/posetween_c.dll bash scripts/build-blender-addon.sh "$linux_wheel" >/dev/null
+  cp dist/posetween_blender.zip dist/windows/posetween_blender.zip
+  /usr/bin/python3 scripts/windows_packages.py yak "$win_wheel" examples/grasshopper/tween_component.py "$version" \
+    dist/windows >/dev/null
+else
+  echo "build-windows.sh: no dist/posetween-*-py3-none-linux_x86_64.whl (scripts/python-env.sh makes it): no wheel, add-on or Rhino package"
+fi
 if [ "$run_tests" -eq 1 ]; then
   export WINEPREFIX="${WINEPREFIX:-$win/wineprefix}" WINEDEBUG=-all
   ctest --test-dir "$win/posetween" --output-on-failure -j "$jobs"
   TWEEN_CLI="${TWEEN_CLI:-$root/build/test/tools/tween_cli}" TWEEN_CLI_EXE="$win/posetween/tools/tween_cli.exe" \
   DRACO_ENCODE="${DRACO_ENCODE:-$root/build/test/tests/cli/draco_encode}" \
     /usr/bin/python3 "$root/tests/windows/test_windows.py"
+  [ -f dist/windows/posetween_blender.zip ] &&
+    /usr/bin/python3 tests/blender/test_zip.py dist/windows/posetween_blender.zip include/posetween/version.hpp
   wineserver -k 2>/dev/null || true
 fi
 ls -l dist/windows

@@ -230,5 +230,56 @@ class OnlyWindows(unittest.TestCase):
             shutil.rmtree(work, ignore_errors=True)
 
 
+class Packages(unittest.TestCase):
+    """The wheel, the add-on zip and Rhino's package that scripts/build-windows.sh writes."""
+    DIST = os.path.join(ROOT, "dist", "windows")
+
+    def wheel(self):
+        found = [f for f in os.listdir(self.DIST) if f.endswith("-py3-none-win_amd64.whl")]
+        self.assertEqual(len(found), 1, found)
+        return os.path.join(self.DIST, found[0])
+
+    def test_one_wheel_for_every_windows_python(self):
+        import base64
+        import hashlib
+        import zipfile
+        with zipfile.ZipFile(self.wheel()) as z:
+            names = z.namelist()
+            self.assertIn("posetween/posetween_c.dll", names)
+            self.assertFalse([n for n in names if n.endswith((".so", ".pyd"))])
+            record = [l.split(",") for l in z.read(next(n for n in names if n.endswith("RECORD"))).decode().split()]
+            for name, digest, size in record:
+                if not digest:
+                    continue
+                data = z.read(name)
+                want = "sha256=" + base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
+                self.assertEqual((digest, int(size)), (want, len(data)), name)
+            self.assertIn("Tag: py3-none-win_amd64", z.read(next(n for n in names if n.endswith("/WHEEL"))).decode())
+        # pip takes it for any Windows CPython >= 3.9 (and refuses it here, on Linux)
+        for version in ("3.9", "3.11", "3.13"):
+            target = tempfile.mkdtemp(prefix="pt-wheel-")
+            try:
+                p = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--platform", "win_amd64",
+                                    "--python-version", version, "--only-binary=:all:", "--target", target,
+                                    self.wheel()], capture_output=True, text=True)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertTrue(os.path.exists(os.path.join(target, "posetween", "posetween_c.dll")))
+            finally:
+                shutil.rmtree(target, ignore_errors=True)
+
+    def test_rhino_package(self):
+        import zipfile
+        found = [f for f in os.listdir(self.DIST) if f.endswith("-rh8-win.yak")]
+        self.assertEqual(len(found), 1, found)
+        with zipfile.ZipFile(os.path.join(self.DIST, found[0])) as z:
+            names = z.namelist()
+            manifest = z.read("manifest.yml").decode()
+            for field in ("name: posetween", "version: ", "authors:", "description:", "url:", "keywords:"):
+                self.assertIn(field, manifest)
+            self.assertIn(os.path.basename(self.wheel()), names)
+            self.assertIn("tween_component.py", names)
+            self.assertIn("version: " + found[0].split("-")[1] + "\n", manifest)
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0], "-v"])
