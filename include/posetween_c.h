@@ -32,7 +32,8 @@
  * tolerance). Null pointers, counts of 0 and non-finite values return a
  * status; no C++ exception crosses the boundary; outputs are written only
  * on success (and for PT_DEGENERATE, whose result is usable).
- * Thread-safe: no shared state but the per-thread last error.
+ * Thread-safe: no shared state but the per-thread last error; a handle may
+ * be queried from several threads at once (queries do not change it).
  */
 #ifndef POSETWEEN_C_H
 #define POSETWEEN_C_H

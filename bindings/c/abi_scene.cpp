@@ -66,6 +66,7 @@ int pt_scene_read(const char* path, pt_scene** out) {
     s->s = ps::read_scene(path);
     s->parents = parent_parts(s->s);
     s->name = path;
+    s->json = "{\"warnings\": " + json_strings(s->s.warnings) + "}";
     *out = s.release();
   });
 }
@@ -84,6 +85,7 @@ int pt_scene_new(const double* vertices, size_t v, const uint32_t* face_sizes, s
     for (const std::uint32_t k : s->s.geometry.face_sizes) sum += k;
     if (sum != corners)
       bad(s->name + ".face_indices", std::to_string(corners) + " corners, but face_sizes adds up to " + std::to_string(sum));
+    s->json = "{\"warnings\": []}";
     *out = s.release();
   });
 }
@@ -153,15 +155,7 @@ int pt_scene_get_part_indices(const pt_scene* scene, size_t i, uint32_t* vertice
   });
 }
 
-const char* pt_scene_json(const pt_scene* scene) {
-  if (!scene) return "{}";
-  try {
-    if (scene->json.empty()) scene->json = "{\"warnings\": " + json_strings(scene->s.warnings) + "}";
-    return scene->json.c_str();
-  } catch (...) {
-    return "{}";
-  }
-}
+const char* pt_scene_json(const pt_scene* scene) { return scene ? scene->json.c_str() : "{}"; }
 
 void pt_scene_free(pt_scene* scene) { delete scene; }
 

@@ -11,5 +11,5 @@ struct pt_scene {
   posetween::scene::scene_data s;
   std::vector<std::int64_t> parents;  ///< each part's parent part, -1 for none
   std::string name;                   ///< what messages call it
-  mutable std::string json;
+  std::string json;                   ///< made once: {"warnings": [...]}
 };
