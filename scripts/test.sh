@@ -63,6 +63,7 @@ fi
 # Wine against this build.
 if command -v x86_64-w64-mingw32-g++-posix >/dev/null && command -v wine >/dev/null; then
   TWEEN_CLI="$PWD/build/test/tools/tween_cli" bash scripts/build-windows.sh --test
+  bash scripts/windows-python.sh   # the Python package's tests in Windows CPython 3.9 and 3.11 under Wine
 fi
 
 # The farm script on a one-node Slurm cluster (started and stopped by the

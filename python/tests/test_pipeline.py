@@ -236,6 +236,8 @@ def test_warnings_and_messages(tmp_path, capfd):
     assert done and done[-1] == (3, 3)
 
 
+@pytest.mark.skipif(sys.platform == "win32", reason="sends SIGINT, which Windows cannot send to a process (Ctrl-C "
+                    "is a console event there: tween_cli.exe's handler is SetConsoleCtrlHandler)")
 def test_ctrl_c_stops_tween_and_leaves_nothing(tmp_path):
     """SIGINT during a long job: KeyboardInterrupt, no output on disk."""
     script = textwrap.dedent("""
