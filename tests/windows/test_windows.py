@@ -201,6 +201,33 @@ class OnlyWindows(unittest.TestCase):
         finally:
             shutil.rmtree(work, ignore_errors=True)
 
+    def test_backslashes_and_drive_letters(self):
+        """Paths as a Windows user types them: a drive letter, backslashes, a frame pattern with a
+        backslash, and a --frame-range: the frames land where asked, as Linux's."""
+        work = tempfile.mkdtemp(prefix="pt-drive-")
+        try:
+            for name in ("cube_start.obj", "cube_end.obj"):
+                shutil.copy(os.path.join(DATA, name), work)
+            drive = "Z:" + work.replace("/", "\\")
+            code, _, err = run([WINE, EXE, drive + "\\cube_start.obj", drive + "\\cube_end.obj", "-n", 12,
+                                "--frame-range", "3:5", "-o", drive + "\\out dir\\f_%03d.obj"], work)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(sorted(os.listdir(os.path.join(work, "out dir"))), ["f_003.obj", "f_004.obj", "f_005.obj"])
+            code, _, err = run([WINE, EXE, "cube_start.obj", "cube_end.obj", "-n", 12, "-o", "rel\\sub\\anim.glb"], work)
+            self.assertEqual(code, 0, err)
+            ref = os.path.join(work, "ref")
+            subprocess.run([LINUX, os.path.join(work, "cube_start.obj"), os.path.join(work, "cube_end.obj"), "-n", "12",
+                            "--frame-range", "3:5", "-o", os.path.join(ref, "f_%03d.obj"), "-q"], check=True)
+            subprocess.run([LINUX, os.path.join(work, "cube_start.obj"), os.path.join(work, "cube_end.obj"), "-n", "12",
+                            "-o", os.path.join(ref, "anim.glb"), "-q"], check=True)
+            for k in (3, 4, 5):
+                self.assertTrue(filecmp.cmp(os.path.join(work, "out dir", "f_%03d.obj" % k),
+                                            os.path.join(ref, "f_%03d.obj" % k), shallow=False))
+            self.assertTrue(filecmp.cmp(os.path.join(work, "rel", "sub", "anim.glb"), os.path.join(ref, "anim.glb"),
+                                        shallow=False))
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+
     @unittest.skipUnless(hasattr(os, "geteuid") and os.geteuid() == 0 and shutil.which("runuser"),
                          "needs root to run as another user")
     def test_the_same_output_twice_as_a_user(self):
