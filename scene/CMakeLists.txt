@@ -20,6 +20,7 @@ find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geome
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)     # tween_cli's options, parsed for every front end (command_line.hpp)
 find_package(Threads REQUIRED)
+find_package(fcl REQUIRED)       # --schedule collision-free: discrete distance queries (Debian's libfcl-dev 0.7)
 
 # The viewer's page, script and Draco decoder (viewer/: bundled from npm's
 # three.js by viewer/build.sh, committed), compiled in as data so that
@@ -40,6 +41,7 @@ add_library(posetween_scene STATIC
   src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp src/read/gltf_draco.cpp
   src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp
   src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/plan.cpp
+  src/plan/contact.cpp src/plan/schedule.cpp src/plan/schedule_check.cpp
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
   src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp src/write/encode_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
@@ -56,7 +58,7 @@ target_link_libraries(posetween_scene
   PUBLIC posetween::posetween
   PRIVATE Threads::Threads ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} draco::draco
           $<BUILD_INTERFACE:posetween_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-          $<BUILD_INTERFACE:nanoflann::nanoflann> $<BUILD_INTERFACE:CLI11::CLI11>)
+          $<BUILD_INTERFACE:nanoflann::nanoflann> $<BUILD_INTERFACE:CLI11::CLI11> fcl)
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
 # containers (instantiated in our file, so not silenced as a system header).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

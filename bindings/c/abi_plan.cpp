@@ -65,6 +65,7 @@ std::string plan_json(const pt_plan& p) {
   nlohmann::json keys = nlohmann::json::array();
   for (const ps::key_record& k : plan.keys()) keys.push_back({{"frame", k.frame}, {"rms", k.rms}, {"name", k.file}});
   j["keys"] = keys;
+  if (plan.schedule()) j["schedule"] = nlohmann::json::parse(ps::schedule_json(*plan.schedule(), -1));
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

@@ -19,7 +19,8 @@ namespace {
 struct text_options {
   std::string motion = "decoupled", pivot = "centroid", frame_range, interp = "linear", ends = "chord";
   std::string key_frames, ease = "linear", turns, parts = "auto", match_parts = "auto", match = "auto";
-  std::string symmetry = "error";
+  std::string symmetry = "error", schedule = "together", order = "distance";
+  double clearance = 1e-3;
 };
 
 void type_motion(const text_options& s, motion_settings& m) {
@@ -30,6 +31,9 @@ void type_motion(const text_options& s, motion_settings& m) {
   m.ease = parse_ease(s.ease);
   m.turns = parse_integers(s.turns, "--turns");
   m.pivot = parse_pivot(s.pivot);
+  m.schedule = parse_schedule(s.schedule);
+  m.schedule.order = s.order;
+  m.schedule.clearance = s.clearance;
 }
 
 void type_matching(const text_options& s, matching_settings& m) {
@@ -54,6 +58,17 @@ void add_motion_options(CLI::App& app, text_options& s, motion_settings& m) {
   app.add_option("--ease", s.ease, "time warp of every segment: linear, ease, in, out, in-out\n"
                                    "or cubic-bezier:X1,Y1,X2,Y2 (as in CSS)")->capture_default_str();
   app.add_option("--turns", s.turns, "K1,K2,...: extra full turns per segment (-1: the long way round)");
+  app.add_option("--schedule", s.schedule, "when each part moves: together (all at once), stagger:D (each part D\n"
+                                           "frames after the one before; Ds: seconds at --fps), collision-free\n"
+                                           "(timed and led out so that no two parts touch; :strict: parts that\n"
+                                           "cannot be freed are an error)")
+      ->capture_default_str();
+  app.add_option("--order", s.order, "the parts' order for --schedule: distance (farthest from the centre\n"
+                                     "first), size (smallest first), name, or a file of part names, one a line")
+      ->capture_default_str();
+  app.add_option("--clearance", s.clearance, "--schedule collision-free: parts closer than this (relative to the\n"
+                                             "bounding-box diagonal) touch; contact in a key pose is allowed")
+      ->capture_default_str();
 }
 
 void add_matching_options(CLI::App& app, text_options& s) {
@@ -134,6 +149,7 @@ command_line parse_command_line(const std::vector<std::string>& args) {
   add_job_options(app, s, c);
   if (!parse_into(app, args, &c.exit_text)) return c;
   type_motion(s, c.j);
+  c.j.schedule.fps = c.j.fps;
   c.j.frame_range = parse_frame_range(s.frame_range);
   type_matching(s, c.j);
   return c;
@@ -146,10 +162,13 @@ std::pair<motion_settings, matching_settings> parse_plan_options(const std::vect
   CLI::App app{"the plan's options", "plan"};
   app.set_help_flag();
   app.add_option("-n,--frames", out.first.frames, "number of frames N >= 2");
+  double fps = 24;
+  app.add_option("--fps", fps, "frames per second (for --schedule stagger:Ds)");
   add_motion_options(app, s, out.first);
   add_matching_options(app, s);
   parse_into(app, args, nullptr);
   type_motion(s, out.first);
+  out.first.schedule.fps = fps;
   type_matching(s, out.second);
   return out;
 }

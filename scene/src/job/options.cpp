@@ -137,3 +137,45 @@ std::optional<std::pair<long, long>> parse_frame_range(const std::string& s) {
 }
 
 }  // namespace posetween::scene
+
+namespace posetween::scene {
+
+schedule_spec parse_schedule(const std::string& text) {
+  schedule_spec s;
+  const std::string bad = "--schedule: '" + text + "' is not together, stagger:D (D frames, or Ds seconds), " +
+                          "collision-free or collision-free:strict";
+  if (text == "together") return s;
+  if (text == "collision-free" || text == "collision-free:strict") {
+    s.mode = schedule_mode::collision_free;
+    s.strict = text != "collision-free";
+    return s;
+  }
+  const std::string prefix = "stagger:";
+  if (text.compare(0, prefix.size(), prefix) != 0) throw usage_error(bad);
+  std::string d = text.substr(prefix.size());
+  if (!d.empty() && d.back() == 's') {
+    s.in_seconds = true;
+    d.pop_back();
+  }
+  const auto v = parse_list(d, read_double);
+  if (!v || v->size() != 1) throw usage_error(bad);
+  if (!(v->front() >= 0) || !std::isfinite(v->front()))
+    throw usage_error("--schedule: " + text + ": the delay must be a finite number >= 0");
+  s.mode = schedule_mode::stagger;
+  s.stagger = v->front();
+  return s;
+}
+
+std::string name_of(const schedule_spec& s) {
+  switch (s.mode) {
+    case schedule_mode::together: return "together";
+    case schedule_mode::collision_free: return s.strict ? "collision-free:strict" : "collision-free";
+    case schedule_mode::stagger: break;
+  }
+  std::ostringstream o;
+  o.precision(17);
+  o << "stagger:" << s.stagger << (s.in_seconds ? "s" : "");
+  return o.str();
+}
+
+}  // namespace posetween::scene

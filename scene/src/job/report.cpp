@@ -1,3 +1,4 @@
+#include <cmath>
 #include <limits>
 
 #include <nlohmann/json.hpp>
@@ -85,6 +86,46 @@ nlohmann::json parts_json(const std::vector<part_record>& parts) {
   return out;
 }
 
+nlohmann::json pair_json(const schedule_pair& p) {
+  return {{"parts", {p.a, p.b}}, {"frame", p.frame}, {"distance", p.distance}};
+}
+
+nlohmann::json pairs_json(const std::vector<schedule_pair>& pairs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const schedule_pair& p : pairs) out.push_back({{"parts", {p.a, p.b}}, {"frame", p.frame}});
+  return out;
+}
+
+/// A number that may be infinite (no pair ever came near): null then.
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json schedule_object(const schedule_record& r) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (const schedule_part& p : r.parts)
+    parts.push_back({{"name", p.name}, {"body", p.body}, {"start", p.start}, {"end", p.end},
+                     {"lead_out", p.lead_out}, {"freed", p.freed}, {"blockers", p.blockers}});
+  nlohmann::json least;  // null when no moving pair ever came near
+  if (std::isfinite(r.least_clearance)) {
+    least = pair_json(r.least);
+    least["certified_bound"] = finite_or_null(r.least_bound);
+  }
+  return {{"mode", r.mode},
+          {"order", r.order},
+          {"clearance", r.clearance},
+          {"parts", parts},
+          {"shot_ratio", r.shot_ratios},
+          {"frames_checked", r.frames_checked},
+          {"intervals_checked", r.intervals_checked},
+          {"distance_queries", r.distance_queries},
+          {"contact_frames", r.contact_frames},
+          {"contacts", pairs_json(r.contacts)},
+          {"together", {{"contact_frames", r.contact_frames_together}, {"contact_pairs", r.contact_pairs_together}}},
+          {"least_clearance", least},
+          {"exempt", {{"start", pairs_json(r.exempt_start)}, {"end", pairs_json(r.exempt_end)}}},
+          {"not_freed", r.not_freed},
+          {"seconds", r.seconds}};
+}
+
 void add_run(const run_figures& d, nlohmann::json& out) {
   out["status"] = d.status;
   out["transform"] = pose_json(d.transform);
@@ -107,9 +148,12 @@ void add_run(const run_figures& d, nlohmann::json& out) {
   out["parts"] = parts_json(d.parts);
   out["bodies"] = d.bodies;
   out["seconds"] = {{"read", d.seconds_read}, {"plan", d.seconds_plan}, {"write", d.seconds_write}};
+  if (d.schedule) out["schedule"] = schedule_object(*d.schedule);
 }
 
 }  // namespace
+
+std::string schedule_json(const schedule_record& r, int indent) { return schedule_object(r).dump(indent); }
 
 std::string report::to_json(int indent) const {
   nlohmann::json out = nlohmann::json::object();

@@ -47,6 +47,21 @@ void describe_fits(const motion_plan& plan, std::size_t vertices, const teller& 
   }
 }
 
+/// One line on the schedule: its length, the check, the lead-outs.
+void describe_schedule(const schedule_record& r, const teller& say) {
+  std::size_t leads = 0;
+  for (const schedule_part& p : r.parts) leads += p.lead_out ? 1 : 0;
+  double longest = 1;
+  for (const double x : r.shot_ratios) longest = std::max(longest, x);
+  say.info("--schedule " + r.mode + ": the shot is " + fmt(longest, 3) + "x one part's motion; " +
+           std::to_string(r.contacts.size()) + " pairs in contact (certified over " +
+           std::to_string(r.intervals_checked) + " intervals; " + std::to_string(r.contact_pairs_together) +
+           " if all moved together), " + std::to_string(leads) + " parts led out, " +
+           std::to_string(r.not_freed.size()) + " not freed, " + std::to_string(r.exempt_start.size()) + " + " +
+           std::to_string(r.exempt_end.size()) + " pairs touching in key poses (allowed); planned in " +
+           fmt(r.seconds, 3) + " s");
+}
+
 run_figures run_figures_of(const job& j, const motion_plan& plan, const output_spec& spec,
                            std::vector<std::string> finals) {
   run_figures d;
@@ -138,11 +153,15 @@ void run(const job& j, const events& e, report& out) {
 
   if (j.parts == parts_mode::automatic) how.hierarchy = shared_hierarchy(start.nodes, in.nodes);
   std::vector<std::string> warnings;
-  const motion_plan plan(start.geometry, std::move(in.parts), std::move(in.keys), how, warnings);
+  motion_plan plan(start.geometry, std::move(in.parts), std::move(in.keys), how, warnings);
   out.fit = fit_figures_of(plan);
   plan.check_rigidity();
   for (const auto& w : warnings) say.warn(w);
   describe_fits(plan, start.geometry.positions.size(), say);
+  std::vector<std::string> unfreed;
+  plan.schedule(how, e.cancelled, unfreed);
+  if (plan.schedule_report()) describe_schedule(*plan.schedule_report(), say);
+  for (const auto& w : unfreed) say.warn(w);
   const auto t2 = clock::now();
 
   std::vector<std::string> finals = output_paths(spec);
@@ -150,6 +169,7 @@ void run(const job& j, const events& e, report& out) {
   const auto t3 = clock::now();
 
   out.done = run_figures_of(j, plan, spec, finals);
+  out.done->schedule = plan.schedule_report();
   out.done->seconds_read = seconds(t0, t1);
   out.done->seconds_plan = seconds(t1, t2);
   out.done->seconds_write = seconds(t2, t3);

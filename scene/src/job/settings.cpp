@@ -61,8 +61,13 @@ plan_settings plan_settings_of(const motion_settings& m, std::size_t keys) {
     throw usage_error("--motion screw applies to --interp linear; a smooth path turns about its pivot (decoupled)");
   if (m.pivot && !(std::isfinite(m.pivot->x) && std::isfinite(m.pivot->y) && std::isfinite(m.pivot->z)))
     throw usage_error("--pivot: the point must be finite");
+  if (!(m.schedule.clearance >= 0) || !std::isfinite(m.schedule.clearance))
+    throw usage_error("--clearance must be a finite number >= 0");
+  if (m.schedule.in_seconds && !(m.schedule.fps > 0 && std::isfinite(m.schedule.fps)))
+    throw usage_error("--fps must be > 0");
   plan_settings p;
   p.frames = m.frames;
+  p.schedule = m.schedule;
   p.key_frames = key_frames_of(m, keys);
   p.interp = m.interp;
   p.ends = m.ends;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/console.hpp"
+#include "plan/schedule.hpp"
 
 namespace posetween::scene {
 namespace {
@@ -73,7 +74,9 @@ motion_plan::motion_plan(const mesh& start, std::vector<part> parts, std::vector
   for (std::size_t j = 0; j < keys.size(); ++j)
     keys_.push_back({keys[j].path, settings.key_frames[j], std::move(keys[j].positions), std::move(keys[j].normals)});
   fit_parts(warnings);
-  if (!follow_hierarchy(settings)) {
+  // A schedule times bodies one by one, so nodes no longer move in their
+  // parents' frames: parts that move as one still form one body.
+  if (settings.schedule.mode != schedule_mode::together || !follow_hierarchy(settings)) {
     group_parts();
     for (body& b : bodies_) make_body(b, settings);
   }
@@ -358,10 +361,31 @@ void motion_plan::check_rigidity() const {
     }
 }
 
+void motion_plan::schedule(const plan_settings& settings, const std::function<bool()>& cancelled,
+                           std::vector<std::string>& warnings) {
+  if (settings.schedule.mode == schedule_mode::together) return;
+  schedule_outcome s = make_schedule(*this, settings.schedule, cancelled);
+  timings_ = std::move(s.timings);
+  schedule_ = std::move(s.record);
+  warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+}
+
+motion_plan::timed motion_plan::timed_at(std::size_t b, double k) const {
+  if (timings_.empty()) return {k, vec3d(0)};
+  const place at = locate(k);
+  const double f0 = double(keys_[at.segment].frame), df = double(keys_[at.segment + 1].frame) - f0;
+  const body_timing::place p = timings_[at.segment][b].at((k - f0) / df);
+  return {p.u == 1 ? f0 + df : f0 + p.u * df, p.offset};
+}
+
 rigidd motion_plan::pose(std::size_t b, double k) const {
   if (bodies_[b].still) return rigidd::identity();
   if (tracks_) return tracks_->world_motion(std::size_t(parts_[bodies_[b].parts[0]].node), k);
-  return bodies_[b].path.at(k);
+  if (timings_.empty()) return bodies_[b].path.at(k);
+  const timed t = timed_at(b, k);
+  rigidd x = bodies_[b].path.at(t.k);
+  x.translation += t.offset;
+  return x;
 }
 
 motion_plan::place motion_plan::locate(double k) const {
@@ -412,8 +436,39 @@ void motion_plan::body_frame(const body& b, const place& p, double k, std::vecto
     if (b.vertices[i] < nrm.size()) nrm[b.vertices[i]] = r * start_.normals[b.vertices[i]];
 }
 
+/// Each body at its own time: a body in a key pose takes that key's own
+/// vertices (plus its offset), the others as body_frame moves them.
+void motion_plan::scheduled_frame(double k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const {
+  pos.resize(start_.positions.size());
+  nrm.resize(start_.normals.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const body& bd = bodies_[b];
+    const timed t = timed_at(b, k);
+    const place p = locate(t.k);
+    if (p.key && !bd.still) {
+      const std::vector<vec3d>& key = key_positions(*p.key);
+      const auto r = bd.keys[*p.key].fit.transform.rotation.matrix();
+      for (const std::uint32_t v : bd.vertices) pos[v] = key[v] + t.offset;
+      for (const std::uint32_t v : bd.vertices)
+        if (v < nrm.size()) nrm[v] = r * start_.normals[v];
+      continue;
+    }
+    body_frame(bd, p, t.k, pos, nrm);
+    if (!bd.still)
+      for (const std::uint32_t v : bd.vertices) pos[v] += t.offset;
+  }
+}
+
 void motion_plan::frame(double k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const {
   const place p = locate(k);
+  if (!timings_.empty()) {
+    bool all_keyed = p.key.has_value();
+    for (std::size_t b = 0; b < bodies_.size() && all_keyed; ++b) {
+      const timed t = timed_at(b, k);
+      all_keyed = t.k == k && t.offset == vec3d(0);
+    }
+    if (!all_keyed) return scheduled_frame(k, pos, nrm);
+  }
   if (p.key) {
     const plan_key& key = keys_[*p.key];
     pos = key_positions(*p.key);
@@ -449,8 +504,8 @@ const std::vector<vec3d>& motion_plan::key_positions(std::size_t j) const {
   return j == 0 && keys_[0].positions.empty() ? start_.positions : keys_[j].positions;
 }
 
-void motion_plan::morph_weights(double k, std::vector<double>& weights) const {
-  const place p = locate(k);
+void motion_plan::morph_weights(std::size_t b, double k, std::vector<double>& weights) const {
+  const place p = locate(timed_at(b, k).k);
   weights.assign(keys_.size() - 1, 0.0);
   if (p.segment > 0) weights[p.segment - 1] = 1 - p.e;  // target j - 1 carries key j's residual
   weights[p.segment] = p.e;

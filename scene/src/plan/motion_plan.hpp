@@ -17,6 +17,7 @@
 // fitted, a path that cannot be built; and, in check_rigidity, a part whose
 // rms exceeds the tolerance (not a rigid motion of START).
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@
 
 #include "match/match.hpp"
 #include "plan/node_motion.hpp"
+#include "plan/timing.hpp"
+#include <posetween/scene/motion.hpp>
+#include <posetween/scene/report.hpp>
 #include <posetween/scene/types.hpp>
 
 namespace posetween::scene {
@@ -46,6 +50,8 @@ struct plan_settings {
   /// Every key's glTF nodes in START's order, when they share START's
   /// hierarchy (node_motion.hpp): then nodes move in their parents' frames.
   std::optional<std::vector<std::vector<scene_node>>> hierarchy;
+  /// When each body moves (schedule.hpp); together: all over every segment.
+  schedule_spec schedule;
 };
 
 /// One key pose of the whole scene.
@@ -84,6 +90,7 @@ class motion_plan {
               const plan_settings& settings, std::vector<std::string>& warnings);
 
   const std::vector<plan_key>& keys() const { return keys_; }
+  const mesh& start() const { return start_; }
   const std::vector<part>& parts() const { return parts_; }
   const std::vector<body>& bodies() const { return bodies_; }
   /// The fit of part p at key j (its own, before grouping).
@@ -97,6 +104,14 @@ class motion_plan {
   double diagonal() const { return diagonal_; }
   /// The absolute rms tolerance (settings.tolerance times the diagonal).
   double tolerance() const { return tolerance_; }
+
+  /// Times each body's motion under settings.schedule (schedule.hpp;
+  /// nothing for together), once the fits are checked. Warnings (parts not
+  /// freed) go to `warnings`; throws usage_error or run_error.
+  void schedule(const plan_settings& settings, const std::function<bool()>& cancelled,
+                std::vector<std::string>& warnings);
+  /// What the schedule did; nothing for together.
+  const std::optional<schedule_record>& schedule_report() const { return schedule_; }
 
   /// Body b's pose at frame time k (START's coordinates to the world);
   /// k need not be whole.
@@ -125,7 +140,7 @@ class motion_plan {
     const body& bd = bodies_[b];
     return residual(bd.keys[t + 1], key_positions(t + 1), bd.vertices[i], local_position(b, i));
   }
-  void morph_weights(double k, std::vector<double>& weights) const;
+  void morph_weights(std::size_t b, double k, std::vector<double>& weights) const;
 
  private:
   /// The segment of frame k and its eased fraction; `key` is set when k is a key frame.
@@ -135,6 +150,14 @@ class motion_plan {
     std::optional<std::size_t> key;
   };
   place locate(double k) const;
+  /// Body b's own frame time at frame k under the schedule, and the
+  /// offset of its lead-out or lead-in.
+  struct timed {
+    double k = 0;
+    vec3d offset{0};
+  };
+  timed timed_at(std::size_t b, double k) const;
+  void scheduled_frame(double k, std::vector<vec3d>& pos, std::vector<vec3d>& nrm) const;
   void fit_parts(std::vector<std::string>& warnings);
   void group_parts();
   void make_body(body& b, const plan_settings& settings);
@@ -160,6 +183,8 @@ class motion_plan {
   std::vector<std::uint32_t> vertex_body_;
   std::vector<body> bodies_;
   std::optional<node_tracks> tracks_;
+  std::vector<std::vector<body_timing>> timings_;  // [segment][body]; empty: together
+  std::optional<schedule_record> schedule_;
 };
 
 }  // namespace posetween::scene

@@ -65,6 +65,7 @@ plan::plan(mesh start, std::vector<part> parts, std::vector<std::vector<vec3d>> 
   std::vector<matched_pose> matched = matched_keys(keys, names, impl_->start.positions.size());
   impl_->motion.emplace(impl_->start, std::move(parts), std::move(matched), how, impl_->warnings);
   impl_->motion->check_rigidity();
+  impl_->motion->schedule(how, nullptr, impl_->warnings);
 }
 
 plan plan::from_scenes(std::vector<scene_data> scenes, const std::vector<std::string>& names,
@@ -130,5 +131,6 @@ fit_figures plan::figures() const { return fit_figures_of(*impl_->motion); }
 std::vector<part_record> plan::parts() const { return part_records(*impl_->motion); }
 std::vector<key_record> plan::keys() const { return key_records(*impl_->motion); }
 const std::vector<std::string>& plan::warnings() const { return impl_->warnings; }
+const std::optional<schedule_record>& plan::schedule() const { return impl_->motion->schedule_report(); }
 
 }  // namespace posetween::scene

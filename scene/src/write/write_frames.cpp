@@ -45,7 +45,7 @@ animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t 
     a.keys.translations.push_back(p.apply(bd.pivot));
     a.keys.rotations.push_back(p.rotation);
     if (a.morph_targets > 0) {
-      plan.morph_weights(k, weights);
+      plan.morph_weights(b, k, weights);
       a.keys.weights.insert(a.keys.weights.end(), weights.begin(), weights.end());
     }
   }

@@ -24,6 +24,36 @@ struct ease_spec {
 /// rule). Throws usage_error saying what is accepted.
 ease_spec parse_ease(const std::string& text);
 
+/// When each part moves (--schedule, --order, --clearance).
+enum class schedule_mode {
+  together,        ///< every part over the whole of every segment (the default)
+  stagger,         ///< part i starts `stagger` frames after part i - 1, in `order`
+  collision_free,  ///< start and end times (and lead-outs) chosen so that no two parts touch
+};
+
+struct schedule_spec {
+  schedule_mode mode = schedule_mode::together;
+  /// stagger: the delay between consecutive parts' starts, in frames (or in
+  /// seconds at `fps` when `in_seconds`), the same in every segment.
+  double stagger = 0;
+  bool in_seconds = false;
+  double fps = 24;
+  /// collision-free:strict: parts that cannot be freed are an error.
+  bool strict = false;
+  /// The parts' order: distance (farthest from the scene's centre first),
+  /// size (smallest first), name, or a file of part names, one a line. The
+  /// order of a stagger; a collision-free schedule's tie-break.
+  std::string order = "distance";
+  /// Closer than this (relative to START's bounding-box diagonal) is contact.
+  double clearance = 1e-3;
+};
+
+/// --schedule's values: together, stagger:D (frames; D with an s suffix:
+/// seconds), collision-free, collision-free:strict. Throws usage_error.
+schedule_spec parse_schedule(const std::string& text);
+/// The text that parse_schedule reads back.
+std::string name_of(const schedule_spec& s);
+
 struct motion_settings {
   /// N >= 2: frame k is at t = k / (N - 1); the keys take frames of their own.
   long frames = 0;
@@ -42,6 +72,8 @@ struct motion_settings {
   std::optional<vec3d> pivot;
   /// Largest rms of a fit, relative to START's bounding-box diagonal.
   double tolerance = 1e-4;
+  /// When each part moves; together (the default) moves all over every segment.
+  schedule_spec schedule;
 };
 
 }  // namespace posetween::scene

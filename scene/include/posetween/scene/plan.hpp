@@ -84,6 +84,8 @@ class plan {
   std::vector<part_record> parts() const;
   std::vector<key_record> keys() const;
   const std::vector<std::string>& warnings() const;
+  /// What --schedule did (motion_settings::schedule); nothing for together.
+  const std::optional<schedule_record>& schedule() const;
 
  private:
   struct impl;

@@ -37,6 +37,43 @@ struct fit_figures {
   double bbox_diagonal = 0;  ///< of START's vertices
 };
 
+/// One part's timing under --schedule (every part of a body shares it).
+struct schedule_part {
+  std::string name;
+  std::size_t body = 0;
+  std::vector<double> start, end;  ///< per segment, in frames (fractional)
+  bool lead_out = false;           ///< took a lead-out (and its lead-in) in some segment
+  bool freed = true;               ///< false: stayed in its start pose in some segment
+  std::vector<std::string> blockers;  ///< the parts that kept it from moving
+};
+
+/// A pair of parts and where (in frames) something happened to it.
+struct schedule_pair {
+  std::string a, b;
+  double frame = 0;
+  double distance = 0;
+};
+
+/// What --schedule did, and the certified check of the result.
+struct schedule_record {
+  std::string mode, order;
+  double clearance = 0;                ///< absolute
+  std::vector<schedule_part> parts;
+  std::vector<double> shot_ratios;     ///< per segment: its length over one part's motion
+  std::size_t frames_checked = 0;      ///< output frames tested for contact (before and after)
+  std::size_t intervals_checked = 0;   ///< certified time intervals (the final check)
+  std::size_t distance_queries = 0;    ///< FCL distance calls, planning included
+  std::size_t contact_frames = 0, contact_frames_together = 0;  ///< frames with a non-exempt contact
+  std::vector<schedule_pair> contacts;           ///< certified check of the result: pairs that touch
+  std::size_t contact_pairs_together = 0;        ///< the same check if every part moved together
+  double least_clearance = 0;   ///< the smallest distance met between non-exempt moving pairs
+  double least_bound = 0;       ///< the certified lower bound over every interval
+  schedule_pair least;          ///< where the smallest distance was met
+  std::vector<schedule_pair> exempt_start, exempt_end;  ///< closer than the clearance in a key pose
+  std::vector<std::string> not_freed;
+  double seconds = 0;
+};
+
 /// What a complete run adds.
 struct run_figures {
   std::string status;  ///< "ok", or "degenerate" when some rotation was undetermined
@@ -50,7 +87,11 @@ struct run_figures {
   std::vector<part_record> parts;
   std::size_t bodies = 0;
   double seconds_read = 0, seconds_plan = 0, seconds_write = 0;
+  std::optional<schedule_record> schedule;  ///< with --schedule other than together
 };
+
+/// The schedule's record as JSON (what --json prints under "schedule").
+std::string schedule_json(const schedule_record& r, int indent = 2);
 
 struct report {
   std::optional<fit_figures> fit;   ///< set once the poses are fitted

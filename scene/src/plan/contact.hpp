@@ -1,0 +1,49 @@
+#pragma once
+// The discrete queries of --schedule collision-free: the distance between
+// two bodies in given poses, through FCL 0.7 (BVHModel<OBBRSS>, Debian's
+// libfcl-dev). Only discrete queries: FCL 0.7's continuous collision is
+// wrong for meshes (schedule.cpp certifies continuity itself).
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <posetween/rigid.hpp>
+
+#include <posetween/scene/types.hpp>
+
+namespace posetween::scene {
+
+struct body;
+
+class body_shapes {
+ public:
+  /// One model per body: the triangles of its parts' faces (fans), or a
+  /// point triangle per vertex for a body without faces, about its pivot.
+  /// Distances are exact to `abs_err` (which lets FCL stop early).
+  body_shapes(const mesh& start, const std::vector<part>& parts, const std::vector<body>& bodies, double abs_err);
+  ~body_shapes();
+  body_shapes(const body_shapes&) = delete;
+  body_shapes& operator=(const body_shapes&) = delete;
+
+  /// The largest distance of a vertex of body b from its pivot.
+  double radius(std::size_t b) const { return radius_[b]; }
+  /// A lower bound on the distance between bodies a and b in the poses xa
+  /// and xb (START's coordinates to the world): 0 when they touch or
+  /// intersect. When the bounding spheres are farther apart than `enough`,
+  /// their distance (no mesh query).
+  double distance(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
+                  double enough) const;
+  /// The number of mesh queries made so far.
+  std::size_t queries() const { return queries_; }
+
+ private:
+  struct impl;
+  std::unique_ptr<impl> impl_;
+  std::vector<vec3d> pivot_;
+  std::vector<double> radius_;
+  double abs_err_ = 0;
+  mutable std::size_t queries_ = 0;
+};
+
+}  // namespace posetween::scene

@@ -1,0 +1,537 @@
+#include "plan/schedule.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+
+#include <posetween/scene/errors.hpp>
+
+#include "common/console.hpp"
+#include "common/files.hpp"
+#include "plan/motion_plan.hpp"
+#include "plan/schedule_check.hpp"
+
+namespace posetween::scene {
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return {};
+  return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
+}
+
+/// --order FILE: each body's rank is its first part's line.
+std::vector<double> ranks_from_file(const motion_plan& plan, const std::string& path) {
+  std::ifstream in(files::path_of(path));
+  if (!in) throw io_error("--order " + path + ": cannot read it: " + files::last_reason());
+  std::map<std::string, std::size_t> line_of;
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    const std::string name = trimmed(line);
+    if (name.empty() || name[0] == '#') continue;
+    if (!line_of.emplace(name, line_of.size()).second)
+      throw usage_error("--order " + path + ": line " + std::to_string(n) + ": '" + name + "' is listed twice");
+  }
+  std::set<std::string> known;
+  for (const part& p : plan.parts()) known.insert(p.name);
+  for (const auto& [name, rank] : line_of)
+    if (!known.count(name)) throw usage_error("--order " + path + ": no part is named '" + name + "'");
+  std::vector<double> ranks(plan.bodies().size(), std::numeric_limits<double>::infinity());
+  for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+    const auto it = line_of.find(plan.parts()[p].name);
+    if (it == line_of.end())
+      throw usage_error("--order " + path + ": part '" + plan.parts()[p].name + "' is not listed (list every part)");
+    double& r = ranks[plan.body_of(p)];
+    r = std::min(r, double(it->second));
+  }
+  return ranks;
+}
+
+/// Each body's rank under --order (lower goes first).
+std::vector<double> order_ranks(const motion_plan& plan, const body_shapes& shapes, const std::string& order) {
+  const auto& bodies = plan.bodies();
+  std::vector<double> ranks(bodies.size(), 0);
+  if (order == "distance" || order == "size") {
+    box all;
+    for (std::size_t b = 0; b < bodies.size(); ++b) all.add(bodies[b].pivot, shapes.radius(b));
+    const vec3d centre = (all.lo + all.hi) * 0.5;
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      ranks[b] = order == "size" ? shapes.radius(b) : -glm::length(bodies[b].pivot - centre);
+    return ranks;
+  }
+  if (order == "name") {
+    std::vector<std::size_t> by(bodies.size());
+    std::iota(by.begin(), by.end(), 0);
+    std::stable_sort(by.begin(), by.end(), [&](std::size_t a, std::size_t b) { return bodies[a].name < bodies[b].name; });
+    for (std::size_t i = 0; i < by.size(); ++i) ranks[by[i]] = double(i);
+    return ranks;
+  }
+  return ranks_from_file(plan, order);
+}
+
+/// The bodies in rank order (ties by index).
+std::vector<std::size_t> ranked(const std::vector<std::size_t>& bodies, const std::vector<double>& ranks) {
+  std::vector<std::size_t> out = bodies;
+  std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) { return ranks[a] < ranks[b]; });
+  return out;
+}
+
+/// A body kept in its next key pose over [0, 1] (for the blocking graph).
+mover at_next_pose(const segment_planner& sp, std::size_t b) { return mover{&sp.track_of(b), body_timing{-2, 1}}; }
+
+/// The plan of one segment's collision-free schedule.
+class free_planner {
+ public:
+  free_planner(segment_planner& sp, const std::vector<double>& ranks, const vec3d& centre)
+      : sp_(sp), ranks_(ranks), centre_(centre) {
+    for (std::size_t b = 0; b < sp.size(); ++b) {
+      movers_.push_back(sp.at_rest(b));
+      boxes_.push_back(sp.still_box(b, false));
+    }
+    state_.assign(sp.size(), waiting);
+  }
+  /// Plans every moving body; the movers in units of one window.
+  void run();
+  const std::vector<mover>& movers() const { return movers_; }
+  double makespan() const { return makespan_; }
+  const std::vector<std::vector<std::size_t>>& blockers() const { return blockers_; }
+
+ private:
+  enum status { waiting, planned, not_freed };
+  std::vector<std::size_t> blocking_order();
+  bool fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers);
+  std::optional<double> earliest(std::size_t a, body_timing t);
+  bool place(std::size_t a, body_timing t);
+  bool place_led(std::size_t a);
+  bool clear_at(std::size_t a, const vec3d& slide, bool next) const;
+  void accept(std::size_t a, const body_timing& t);
+
+  segment_planner& sp_;
+  const std::vector<double>& ranks_;
+  vec3d centre_;
+  std::vector<mover> movers_;
+  std::vector<box> boxes_;
+  std::vector<status> state_;
+  std::vector<std::vector<std::size_t>> blockers_;
+  std::vector<std::size_t> sequence_;  // the planned bodies, in the order planned
+  double makespan_ = 0;
+};
+
+/// The blocking graph's topological order: a's own motion meeting b in its
+/// first key pose puts b first; meeting b in its next key pose puts a
+/// first. Ties and cycles go by rank.
+std::vector<std::size_t> free_planner::blocking_order() {
+  const std::size_t n = sp_.size();
+  std::vector<std::vector<std::size_t>> after(n);
+  std::vector<std::size_t> before(n, 0), moving;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!sp_.moves(a)) continue;
+    moving.push_back(a);
+    const mover ma{&sp_.track_of(a), body_timing{}};
+    const box sa = sp_.sweep(ma);
+    for (std::size_t b = 0; b < n; ++b) {
+      if (b == a || !sp_.moves(b)) continue;
+      if (sa.meets(sp_.still_box(b, false)) && sp_.certify(a, ma, b, sp_.at_rest(b), 0, 1).contact) {
+        after[b].push_back(a);
+        ++before[a];
+      }
+      if (sa.meets(sp_.still_box(b, true)) && sp_.certify(a, ma, b, at_next_pose(sp_, b), 0, 1).contact) {
+        after[a].push_back(b);
+        ++before[b];
+      }
+    }
+  }
+  std::vector<std::size_t> out;
+  std::set<std::pair<double, std::size_t>> ready;
+  std::vector<char> done(n, 0);
+  for (const std::size_t a : moving)
+    if (before[a] == 0) ready.emplace(ranks_[a], a);
+  while (out.size() < moving.size()) {
+    if (ready.empty()) {  // a cycle: the body with the fewest waits left (then by rank) goes
+      std::size_t pick = n;
+      for (const std::size_t a : moving)
+        if (!done[a] && (pick == n || before[a] < before[pick] || (before[a] == before[pick] && ranks_[a] < ranks_[pick])))
+          pick = a;
+      before[pick] = 0;
+      ready.emplace(ranks_[pick], pick);
+    }
+    const std::size_t a = ready.begin()->second;
+    ready.erase(ready.begin());
+    if (done[a]) continue;
+    done[a] = 1;
+    out.push_back(a);
+    for (const std::size_t b : after[a])
+      if (!done[b] && before[b] > 0 && --before[b] == 0) ready.emplace(ranks_[b], b);
+  }
+  return out;
+}
+
+/// Whether body a with timing t keeps clear of the bodies planned so far
+/// (as planned) and of those not freed (in their first key poses); the
+/// rest are planned later, against it. With `blockers`, every body it
+/// meets is listed (else the first stops the check).
+bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers) {
+  const mover ma{&sp_.track_of(a), t};
+  const box sa = sp_.sweep(ma);
+  bool ok = true;
+  for (std::size_t b = 0; b < sp_.size(); ++b) {
+    if (b == a || (state_[b] == waiting && sp_.moves(b)) || !sa.meets(boxes_[b])) continue;
+    const bool moving = state_[b] == planned;
+    const mover& mb = movers_[b];
+    const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
+    const double f1 = moving ? std::max(ma.end(), mb.end()) : ma.end() + 1;
+    if (!sp_.certify(a, ma, b, mb, f0, f1).contact) continue;
+    ok = false;
+    if (!blockers) return false;
+    blockers->push_back(b);
+  }
+  return ok;
+}
+
+void free_planner::accept(std::size_t a, const body_timing& t) {
+  movers_[a] = mover{&sp_.track_of(a), t};
+  boxes_[a] = sp_.sweep(movers_[a]);
+  state_[a] = planned;
+  sequence_.push_back(a);
+  makespan_ = std::max(makespan_, movers_[a].end());
+}
+
+/// The earliest start at which t fits: on a grid of 1/8 window up to the
+/// moment every planned body is done (later, nothing changes), then
+/// refined by halving between the last start that failed and the first
+/// that fits, to 1/128 window. Nothing if it never fits.
+std::optional<double> free_planner::earliest(std::size_t a, body_timing t) {
+  double failed = -1;
+  for (double s = 0;; s += 0.125) {
+    t.start = std::min(s, makespan_);
+    if (fits(a, t, nullptr)) break;
+    failed = t.start;
+    if (t.start >= makespan_) return std::nullopt;
+  }
+  for (int i = 0; i < 4 && failed >= 0; ++i) {
+    body_timing u = t;
+    u.start = (failed + t.start) / 2;
+    if (fits(a, u, nullptr)) t = u;
+    else failed = u.start;
+  }
+  return t.start;
+}
+
+bool free_planner::place(std::size_t a, body_timing t) {
+  const std::optional<double> s = earliest(a, t);
+  if (!s) return false;
+  t.start = *s;
+  accept(a, t);
+  return true;
+}
+
+/// Whether body a slid by `slide` from its first (or next) key pose is
+/// clear of every other body there.
+bool free_planner::clear_at(std::size_t a, const vec3d& slide, bool next) const {
+  const track& ta = sp_.track_of(a);
+  rigidd x = ta.at(next ? 1 : 0);
+  box here;
+  here.add(x.apply(ta.plan->bodies()[a].pivot) + slide, sp_.radius(a) + sp_.clearance());
+  x.translation += slide;
+  for (std::size_t b = 0; b < sp_.size(); ++b) {
+    if (b == a || !here.meets(sp_.still_box(b, next))) continue;
+    if (sp_.distance(a, x, b, sp_.track_of(b).at(next ? 1 : 0), sp_.clearance()) < sp_.clearance()) return false;
+  }
+  return true;
+}
+
+/// Body a with a straight lead-out, a lead-in, or both (the lead-in is the
+/// lead-out turned by the body's own rotation: it leaves and arrives the
+/// same way), each over a quarter of its window, along the first direction
+/// and length that fit: away from the scene's centre, along its travel or
+/// against it, then along the axes; 0.5 to 6 times the body's radius.
+bool free_planner::place_led(std::size_t a) {
+  const track& ta = sp_.track_of(a);
+  const vec3d pivot = ta.plan->bodies()[a].pivot;
+  const rigidd x0 = ta.at(0), x1 = ta.at(1);
+  const vec3d c0 = x0.apply(pivot), c1 = x1.apply(pivot);
+  std::vector<vec3d> dirs;
+  for (const vec3d& d : {c0 - centre_, c1 - c0, c0 - c1, vec3d(1, 0, 0), vec3d(-1, 0, 0), vec3d(0, 1, 0),
+                         vec3d(0, -1, 0), vec3d(0, 0, 1), vec3d(0, 0, -1)}) {
+    const double l = glm::length(d);
+    if (!(l > 0)) continue;
+    const vec3d u = d / l;
+    if (std::none_of(dirs.begin(), dirs.end(), [&](const vec3d& e) { return glm::dot(e, u) > 0.999; })) dirs.push_back(u);
+  }
+  const posetween::quatd turn = x1.rotation * x0.rotation.conjugate();
+  std::optional<body_timing> best;
+  for (const int kind : {0, 1, 2})  // out, in, both: each direction's shortest slide that fits
+    for (const vec3d& d : dirs)
+      for (const double k : {0.5, 1.0, 2.0, 3.0, 4.0, 6.0}) {
+        if (best && best->start == 0) break;  // nothing starts earlier
+        const vec3d out = d * (k * sp_.radius(a)), in = turn.rotate(out);
+        if ((kind != 1 && !clear_at(a, out, false)) || (kind != 0 && !clear_at(a, in, true))) continue;
+        body_timing t;
+        if (kind != 1) t.lead_out = out, t.out_share = 0.25;
+        if (kind != 0) t.lead_in = in, t.in_share = 0.25;
+        const std::optional<double> s = earliest(a, t);
+        if (!s) continue;
+        t.start = *s;
+        if (!best || t.start < best->start) best = t;
+        break;
+      }
+  if (!best) return false;
+  accept(a, *best);
+  return true;
+}
+
+void free_planner::run() {
+  std::deque<std::size_t> queue;
+  for (const std::size_t a : blocking_order()) queue.push_back(a);
+  blockers_.assign(sp_.size(), {});
+  while (!queue.empty()) {
+    const std::size_t a = queue.front();
+    queue.pop_front();
+    if (place(a, body_timing{}) || place_led(a)) continue;
+    state_[a] = not_freed;
+    movers_[a] = sp_.at_rest(a);
+    boxes_[a] = sp_.still_box(a, false);
+    // The first planned body that now meets it, and every one after it
+    // (they were planned around those before), are planned again.
+    std::size_t i = 0;
+    while (i < sequence_.size()) {
+      const mover& mb = movers_[sequence_[i]];
+      if (sp_.sweep(mb).meets(boxes_[a]) &&
+          sp_.certify(sequence_[i], mb, a, movers_[a], mb.t.start, mb.end() + 1).contact)
+        break;
+      ++i;
+    }
+    for (std::size_t j = sequence_.size(); j-- > i;) {
+      const std::size_t b = sequence_[j];
+      state_[b] = waiting;
+      movers_[b] = sp_.at_rest(b);
+      boxes_[b] = sp_.still_box(b, false);
+      queue.push_front(b);
+    }
+    sequence_.resize(i);
+    makespan_ = 0;
+    for (const std::size_t b : sequence_) makespan_ = std::max(makespan_, movers_[b].end());
+  }
+  for (std::size_t a = 0; a < sp_.size(); ++a) {
+    if (state_[a] != not_freed) continue;
+    body_timing t;
+    t.start = makespan_;
+    state_[a] = waiting;
+    fits(a, t, &blockers_[a]);
+    state_[a] = not_freed;
+  }
+}
+
+/// stagger:D: the moving bodies in rank order, each D frames after the one
+/// before, over windows of the same length; in units of that window.
+std::vector<mover> staggered(const segment_planner& sp, const std::vector<double>& ranks, const schedule_spec& spec,
+                             double& makespan) {
+  std::vector<std::size_t> moving;
+  for (std::size_t b = 0; b < sp.size(); ++b)
+    if (sp.moves(b)) moving.push_back(b);
+  std::vector<mover> out;
+  for (std::size_t b = 0; b < sp.size(); ++b) out.push_back(sp.at_rest(b));
+  makespan = 1;
+  if (moving.empty()) return out;
+  const track& any = sp.track_of(moving.front());
+  const double delay = spec.in_seconds ? spec.stagger * spec.fps : spec.stagger;
+  const double window = any.df - double(moving.size() - 1) * delay;
+  if (!(window > 0))
+    throw usage_error("--schedule " + name_of(spec) + ": " + std::to_string(moving.size()) + " moving parts, each " +
+                      fmt(delay) + " frames after the one before, need more than " +
+                      fmt(double(moving.size() - 1) * delay) + " frames, and frames " + fmt(any.f0) + " to " +
+                      fmt(any.f0 + any.df) + " are " + fmt(any.df) + " (raise -n or lower the delay)");
+  const std::vector<std::size_t> order = ranked(moving, ranks);
+  for (std::size_t i = 0; i < order.size(); ++i) out[order[i]] = mover{&sp.track_of(order[i]), body_timing{double(i) * delay / window, 1}};
+  makespan = any.df / window;
+  return out;
+}
+
+/// Frames of the segment (its last only for the last segment) at which a
+/// pair outside its exemptions is closer than the clearance.
+std::size_t contact_frames(segment_planner& sp, const std::vector<mover>& m, double makespan,
+                           const std::vector<std::pair<std::size_t, std::size_t>>& pairs, bool last) {
+  const track* any = nullptr;
+  for (std::size_t b = 0; b < sp.size() && !any; ++b) any = &sp.track_of(b);
+  std::size_t count = 0;
+  const long frames = long(any->df) + (last ? 1 : 0);
+  for (long k = 0; k < frames; ++k) {
+    const double f = double(k) / any->df * makespan;
+    for (const auto& [a, b] : pairs) {
+      if (((m[a].at_first(f) || m[b].at_first(f)) && sp.exempt_first(a, b)) ||
+          ((m[a].at_next(f) || m[b].at_next(f)) && sp.exempt_next(a, b)))
+        continue;
+      if ((m[a].at_first(f) && m[b].at_first(f)) || (m[a].at_next(f) && m[b].at_next(f))) continue;
+      if (sp.distance(a, m[a].pose(f), b, m[b].pose(f), sp.clearance()) < sp.clearance()) {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+/// The pairs whose sweeps meet.
+std::vector<std::pair<std::size_t, std::size_t>> near_pairs(const segment_planner& sp, const std::vector<mover>& m) {
+  std::vector<box> boxes;
+  for (const mover& x : m) boxes.push_back(sp.sweep(x));
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (const auto& p : overlapping(boxes))
+    if (sp.moves(p.first) || sp.moves(p.second)) out.push_back(p);
+  return out;
+}
+
+/// Every moving body over the whole segment: the timing without a schedule.
+std::vector<mover> together(const segment_planner& sp) {
+  std::vector<mover> out;
+  for (std::size_t b = 0; b < sp.size(); ++b) out.push_back(mover{&sp.track_of(b), body_timing{}});
+  return out;
+}
+
+struct segment_result {
+  std::vector<mover> movers;
+  double makespan = 1;
+  std::vector<std::vector<std::size_t>> blockers;
+};
+
+/// The final certified check of a segment's schedule, into the record.
+void check_segment(segment_planner& sp, const segment_result& r, bool last, const motion_plan& plan,
+                   schedule_record& rec) {
+  const std::vector<mover> all = together(sp);
+  const auto near_all = near_pairs(sp, all);
+  for (const auto& [a, b] : near_all)
+    if (sp.certify(a, all[a], b, all[b], 0, 1).contact) ++rec.contact_pairs_together;
+  rec.contact_frames_together += contact_frames(sp, all, 1, near_all, last);
+  const auto near = near_pairs(sp, r.movers);
+  sp.record = true;
+  const track& any = sp.track_of(0);
+  const auto frame_of = [&](double f) { return any.f0 + f / r.makespan * any.df; };
+  for (const auto& [a, b] : near) {
+    const verdict v = sp.certify(a, r.movers[a], b, r.movers[b], 0, r.makespan);
+    if (v.contact) rec.contacts.push_back({plan.bodies()[a].name, plan.bodies()[b].name, frame_of(v.at), 0});
+  }
+  sp.record = false;
+  rec.contact_frames += contact_frames(sp, r.movers, r.makespan, near, last);
+  rec.frames_checked += std::size_t(any.df) + (last ? 1 : 0);
+  rec.intervals_checked += sp.intervals;
+  if (sp.least < rec.least_clearance) {
+    rec.least_clearance = sp.least;
+    rec.least = {plan.bodies()[sp.least_pair.first].name, plan.bodies()[sp.least_pair.second].name,
+                 frame_of(sp.least_at), sp.least};
+  }
+  rec.least_bound = std::min(rec.least_bound, sp.least_bound);
+  for (const bool next : {false, true})
+    for (const auto& [a, b] : sp.contacts(next))
+      (next ? rec.exempt_end : rec.exempt_start)
+          .push_back({plan.bodies()[a].name, plan.bodies()[b].name, next ? any.f0 + any.df : any.f0, 0});
+  rec.shot_ratios.push_back(r.makespan);
+}
+
+/// The record's parts (every part of a body shares its timing).
+void record_parts(const motion_plan& plan, const std::vector<std::vector<body_timing>>& timings,
+                  const std::vector<std::vector<std::vector<std::size_t>>>& blockers, schedule_record& rec) {
+  for (std::size_t p = 0; p < plan.parts().size(); ++p) {
+    schedule_part sp;
+    sp.name = plan.parts()[p].name;
+    sp.body = plan.body_of(p);
+    for (std::size_t s = 0; s < timings.size(); ++s) {
+      const double f0 = double(plan.keys()[s].frame), df = double(plan.keys()[s + 1].frame) - f0;
+      const body_timing& t = timings[s][sp.body];
+      sp.start.push_back(f0 + t.start * df);
+      sp.end.push_back(f0 + (t.start + t.length) * df);
+      sp.lead_out = sp.lead_out || t.leads();
+      sp.freed = sp.freed && t.freed;
+      for (const std::size_t b : blockers[s][sp.body])
+        for (const std::size_t q : plan.bodies()[b].parts) sp.blockers.push_back(plan.parts()[q].name);
+    }
+    std::sort(sp.blockers.begin(), sp.blockers.end());
+    sp.blockers.erase(std::unique(sp.blockers.begin(), sp.blockers.end()), sp.blockers.end());
+    rec.parts.push_back(std::move(sp));
+  }
+}
+
+/// Timings in segment fractions from movers in units of one window.
+std::vector<body_timing> in_fractions(const segment_result& r, const segment_planner& sp) {
+  std::vector<body_timing> out;
+  for (std::size_t b = 0; b < r.movers.size(); ++b) {
+    body_timing t = r.movers[b].t;
+    if (!sp.moves(b)) {
+      t = body_timing{};
+      t.still = true;
+    }
+    t.start /= r.makespan;
+    t.length /= r.makespan;
+    out.push_back(t);
+  }
+  return out;
+}
+
+/// The warning (or, with :strict, the error) for the bodies not freed.
+void report_not_freed(const motion_plan& plan, const schedule_spec& spec, schedule_outcome& out) {
+  for (const schedule_part& p : out.record.parts) {
+    if (p.freed) continue;
+    out.record.not_freed.push_back(p.name);
+    std::string who;
+    for (std::size_t i = 0; i < p.blockers.size(); ++i)
+      who += (i ? i + 1 == p.blockers.size() ? " and " : ", " : "") + ("'" + p.blockers[i] + "'");
+    const std::string m = "--schedule " + name_of(spec) + ": part '" + p.name + "' cannot move from " +
+                          plan.keys().front().path + "'s pose without touching " + (who.empty() ? "its neighbours" : who) +
+                          ", even with a lead-out or after every other part";
+    if (spec.strict) throw run_error(m + " (collision-free:strict)");
+    out.warnings.push_back(m + "; it stays in its start pose (--schedule collision-free:strict makes this an error)");
+  }
+}
+
+}  // namespace
+
+schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spec,
+                               const std::function<bool()>& cancelled) {
+  const auto t0 = clock::now();
+  if (plan.parts().size() < 2)
+    throw usage_error("--schedule " + name_of(spec) + ": " + plan.keys().front().path +
+                      " is one part, so there is nothing to schedule (give a scene of parts: glTF nodes, OBJ objects " +
+                      "or groups, or --parts components)");
+  const body_shapes shapes(plan.start(), plan.parts(), plan.bodies(), spec.clearance * plan.diagonal() / 4);
+  const std::vector<double> ranks = order_ranks(plan, shapes, spec.order);
+  box all;
+  for (std::size_t b = 0; b < plan.bodies().size(); ++b) all.add(plan.bodies()[b].pivot, shapes.radius(b));
+  schedule_outcome out;
+  schedule_record& rec = out.record;
+  rec.mode = name_of(spec);
+  rec.order = spec.order;
+  rec.clearance = spec.clearance * plan.diagonal();
+  rec.least_clearance = rec.least_bound = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<std::vector<std::size_t>>> blockers;
+  for (std::size_t s = 0; s + 1 < plan.keys().size(); ++s) {
+    segment_planner sp(plan, shapes, s, rec.clearance, cancelled);
+    segment_result r;
+    if (spec.mode == schedule_mode::stagger) {
+      r.movers = staggered(sp, ranks, spec, r.makespan);
+      r.blockers.assign(sp.size(), {});
+    } else {
+      free_planner fp(sp, ranks, (all.lo + all.hi) * 0.5);
+      fp.run();
+      r.movers = fp.movers();
+      r.makespan = std::max(1.0, fp.makespan());
+      r.blockers = fp.blockers();
+    }
+    check_segment(sp, r, s + 2 == plan.keys().size(), plan, rec);
+    out.timings.push_back(in_fractions(r, sp));
+    blockers.push_back(std::move(r.blockers));
+  }
+  record_parts(plan, out.timings, blockers, rec);
+  report_not_freed(plan, spec, out);
+  rec.distance_queries = shapes.queries();
+  rec.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace posetween::scene

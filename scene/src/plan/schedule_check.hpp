@@ -1,0 +1,131 @@
+#pragma once
+// The certified check under --schedule (schedule.hpp): each body's own
+// motion over a segment with a bound on how far it travels, a body with
+// its timing, and one segment's pair checks and key-pose contacts.
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+#include <posetween/rigid.hpp>
+
+#include "plan/contact.hpp"
+#include "plan/timing.hpp"
+
+namespace posetween::scene {
+
+class motion_plan;
+using rigidd = posetween::rigidd;
+
+/// One body's own motion over one segment: its pose at fraction u and a
+/// bound on how far any of its points travels between two fractions (the
+/// pivot's arc length plus r times the angle turned, from 256 chords, with
+/// 1% to spare).
+struct track {
+  const motion_plan* plan = nullptr;
+  std::size_t b = 0;
+  double f0 = 0, df = 1;  // the segment's frames
+  bool moves = false;
+  std::vector<double> reach;  // reach[i]: the bound from u = 0 to u = i / chords
+
+  rigidd at(double u) const;
+  double arc(double u0, double u1) const;
+};
+
+track make_track(const motion_plan& plan, std::size_t b, std::size_t segment, double radius);
+
+/// A body with its timing, on the segment's timeline in units of one
+/// body's window (the timing's start and length are in those units).
+struct mover {
+  const track* tr = nullptr;
+  body_timing t;
+
+  rigidd pose(double f) const;
+  bool at_first(double f) const { return !t.freed || !tr->moves || f <= t.start; }
+  bool at_next(double f) const { return t.freed && tr->moves && f >= t.start + t.length; }
+  /// How far any point moves between f0 and f1 (f0 <= f1).
+  double travel(double f0, double f1) const;
+  double end() const { return t.start + t.length; }
+};
+
+struct box {
+  vec3d lo{std::numeric_limits<double>::max()}, hi{-std::numeric_limits<double>::max()};
+  void add(const vec3d& c, double r) {
+    lo = glm::min(lo, c - vec3d(r));
+    hi = glm::max(hi, c + vec3d(r));
+  }
+  bool meets(const box& o) const {
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y && lo.z <= o.hi.z && o.lo.z <= hi.z;
+  }
+};
+
+/// Pairs (i < j) of boxes that overlap (sorted by their low x, swept).
+std::vector<std::pair<std::size_t, std::size_t>> overlapping(const std::vector<box>& boxes);
+
+/// The outcome of a certified check of one pair over an interval.
+struct verdict {
+  bool contact = false;
+  double at = 0;  // where the contact was found
+};
+
+/// One segment's checks: tracks, shapes, the exempt pairs.
+class segment_planner {
+ public:
+  segment_planner(const motion_plan& plan, const body_shapes& shapes, std::size_t segment, double clearance,
+                  const std::function<bool()>& cancelled);
+
+  std::size_t size() const { return tracks_.size(); }
+  bool moves(std::size_t b) const { return tracks_[b].moves; }
+  const track& track_of(std::size_t b) const { return tracks_[b]; }
+  /// Where the body can be over its whole window (its bounding sphere
+  /// swept, with the bound between samples).
+  box sweep(const mover& m) const;
+  /// The bounding sphere's box in the first (or the next) key pose.
+  box still_box(std::size_t b, bool next) const;
+  /// Certified over [f0, f1]: does the pair come closer than the clearance
+  /// (outside its exemptions)?
+  verdict certify(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1);
+  double distance(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb, double enough) const {
+    return shapes_.distance(a, xa, b, xb, enough);
+  }
+  bool exempt_first(std::size_t a, std::size_t b) const { return first_.count(key_of(a, b)) > 0; }
+  bool exempt_next(std::size_t a, std::size_t b) const { return next_.count(key_of(a, b)) > 0; }
+  const std::vector<std::pair<std::size_t, std::size_t>>& contacts(bool next) const {
+    return next ? next_list_ : first_list_;
+  }
+  /// Body b kept in its first key pose.
+  mover at_rest(std::size_t b) const {
+    mover m{&tracks_[b], body_timing{}};
+    m.t.freed = false;
+    return m;
+  }
+  double clearance() const { return clearance_; }
+  double radius(std::size_t b) const { return shapes_.radius(b); }
+
+  /// The final check's figures, collected while `record` is set.
+  bool record = false;
+  std::size_t intervals = 0;
+  double least = std::numeric_limits<double>::infinity(), least_bound = std::numeric_limits<double>::infinity();
+  double least_at = 0;
+  std::pair<std::size_t, std::size_t> least_pair{0, 0};
+
+ private:
+  static std::uint64_t key_of(std::size_t a, std::size_t b) {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
+  }
+  void find_key_contacts(bool next);
+  verdict halve(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1);
+
+  const motion_plan& plan_;
+  const body_shapes& shapes_;
+  double clearance_;
+  const std::function<bool()>& cancelled_;
+  std::vector<track> tracks_;
+  std::unordered_set<std::uint64_t> first_, next_;
+  std::vector<std::pair<std::size_t, std::size_t>> first_list_, next_list_;
+};
+
+}  // namespace posetween::scene
