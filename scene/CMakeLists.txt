@@ -20,7 +20,14 @@ find_package(nanoflann REQUIRED)  # for posetween/match_rigid.hpp (--match geome
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)     # tween_cli's options, parsed for every front end (command_line.hpp)
 find_package(Threads REQUIRED)
-find_package(fcl REQUIRED)       # --schedule collision-free: discrete distance queries (Debian's libfcl-dev 0.7)
+# --schedule collision-free: FCL's discrete distance queries (Debian's
+# libfcl-dev 0.7). A build without it (the mingw-w64 cross build: Debian has
+# no Windows FCL) refuses collision-free with a clear message.
+if(CMAKE_CROSSCOMPILING)
+  find_package(fcl QUIET)
+else()
+  find_package(fcl REQUIRED)
+endif()
 
 # The viewer's page, script and Draco decoder (viewer/: bundled from npm's
 # three.js by viewer/build.sh, committed), compiled in as data so that
@@ -58,7 +65,11 @@ target_link_libraries(posetween_scene
   PUBLIC posetween::posetween
   PRIVATE Threads::Threads ${TWEEN_OPENMESH} ${TWEEN_TINYGLTF} draco::draco
           $<BUILD_INTERFACE:posetween_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-          $<BUILD_INTERFACE:nanoflann::nanoflann> $<BUILD_INTERFACE:CLI11::CLI11> fcl)
+          $<BUILD_INTERFACE:nanoflann::nanoflann> $<BUILD_INTERFACE:CLI11::CLI11>)
+if(fcl_FOUND)
+  target_link_libraries(posetween_scene PRIVATE fcl)
+  target_compile_definitions(posetween_scene PRIVATE POSETWEEN_HAVE_FCL=1)
+endif()
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property
 # containers (instantiated in our file, so not silenced as a system header).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -60,6 +60,7 @@ packages=(build-essential cmake pkg-config
           libglm-dev libopenmesh-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev
           libdraco-dev        # KHR_draco_mesh_compression glTF (decoded by posetween::scene)
           libnanoflann-dev    # the kd-tree of posetween/match_rigid.hpp
+          libfcl-dev          # FCL 0.7: distance queries for --schedule collision-free
           catch2 libeigen3-dev libbenchmark-dev python3-scipy python3-numpy
           python3-dev python3-venv python3-pip   # the Python package (pip install .)
           assimp-testmodels   # outside models for the tests (Khronos glTF samples)

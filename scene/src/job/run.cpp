@@ -157,9 +157,9 @@ void run(const job& j, const events& e, report& out) {
   out.fit = fit_figures_of(plan);
   plan.check_rigidity();
   for (const auto& w : warnings) say.warn(w);
-  describe_fits(plan, start.geometry.positions.size(), say);
   std::vector<std::string> unfreed;
   plan.schedule(how, e.cancelled, unfreed);
+  describe_fits(plan, start.geometry.positions.size(), say);
   if (plan.schedule_report()) describe_schedule(*plan.schedule_report(), say);
   for (const auto& w : unfreed) say.warn(w);
   const auto t2 = clock::now();

@@ -3,9 +3,34 @@
 #include <algorithm>
 #include <cmath>
 
-#include <fcl/fcl.h>
-
 #include "plan/motion_plan.hpp"
+
+#ifndef POSETWEEN_HAVE_FCL
+
+#include <posetween/scene/errors.hpp>
+
+namespace posetween::scene {
+
+struct body_shapes::impl {};
+
+body_shapes::body_shapes(const mesh&, const std::vector<part>&, const std::vector<body>&, double) {
+  throw usage_error("--schedule: this build of posetween has no FCL (the collision library that stagger and "
+                    "collision-free check with; Debian's libfcl-dev): use --schedule together, or a Linux build");
+}
+body_shapes::~body_shapes() = default;
+bool body_shapes::apart(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&, double) const {
+  return true;
+}
+double body_shapes::distance(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&,
+                             double) const {
+  return 0;
+}
+
+}  // namespace posetween::scene
+
+#else
+
+#include <fcl/fcl.h>
 
 namespace posetween::scene {
 
@@ -21,6 +46,46 @@ fcl::Transform3d to_fcl(const posetween::rigidd& x, const vec3d& pivot) {
   const vec3d c = x.apply(pivot);
   t.translation() = fcl::Vector3d(c.x, c.y, c.z);
   return t;
+}
+
+/// Whether some triangle of m1 comes closer than `gap` to one of m2 (tf:
+/// m2's frame in m1's): depth first over pairs of bounding volumes, the
+/// nearer child first, pruning every pair whose volumes are `gap` apart.
+bool closer_than(const model& m1, const model& m2, const fcl::Transform3d& tf, double gap) {
+  const fcl::Matrix3d& r = tf.linear();
+  const fcl::Vector3d t = tf.translation();
+  const auto apart = [&](int i, int j) { return fcl::distance(r, t, m1.getBV(i).bv, m2.getBV(j).bv) >= gap; };
+  if (apart(0, 0)) return false;
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    const auto& n1 = m1.getBV(i);
+    const auto& n2 = m2.getBV(j);
+    if (n1.isLeaf() && n2.isLeaf()) {
+      const fcl::Triangle& a = m1.tri_indices[n1.primitiveId()];
+      const fcl::Triangle& b = m2.tri_indices[n2.primitiveId()];
+      fcl::Vector3d p, q;
+      const double d = fcl::detail::TriangleDistance<double>::triDistance(
+          m1.vertices[a[0]], m1.vertices[a[1]], m1.vertices[a[2]], m2.vertices[b[0]], m2.vertices[b[1]],
+          m2.vertices[b[2]], r, t, p, q);
+      if (d < gap) return true;
+      continue;
+    }
+    const bool split_first = n2.isLeaf() || (!n1.isLeaf() && n1.bv.size() > n2.bv.size());
+    const std::pair<int, int> c0 = split_first ? std::make_pair(n1.leftChild(), j) : std::make_pair(i, n2.leftChild());
+    const std::pair<int, int> c1 = split_first ? std::make_pair(n1.rightChild(), j) : std::make_pair(i, n2.rightChild());
+    const double d0 = fcl::distance(r, t, m1.getBV(c0.first).bv, m2.getBV(c0.second).bv);
+    const double d1 = fcl::distance(r, t, m1.getBV(c1.first).bv, m2.getBV(c1.second).bv);
+    if (d0 <= d1) {
+      if (d1 < gap) stack.push_back(c1);
+      if (d0 < gap) stack.push_back(c0);
+    } else {
+      if (d0 < gap) stack.push_back(c0);
+      if (d1 < gap) stack.push_back(c1);
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -64,6 +129,15 @@ body_shapes::body_shapes(const mesh& start, const std::vector<part>& parts, cons
 
 body_shapes::~body_shapes() = default;
 
+bool body_shapes::apart(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
+                        double gap) const {
+  const double spheres = glm::length(xa.apply(pivot_[a]) - xb.apply(pivot_[b])) - radius_[a] - radius_[b];
+  if (spheres >= gap) return true;
+  ++queries_;
+  const fcl::Transform3d tf = to_fcl(xa, pivot_[a]).inverse(Eigen::Isometry) * to_fcl(xb, pivot_[b]);
+  return !closer_than(*impl_->models[a], *impl_->models[b], tf, gap);
+}
+
 double body_shapes::distance(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
                              double enough) const {
   const double spheres = glm::length(xa.apply(pivot_[a]) - xb.apply(pivot_[b])) - radius_[a] - radius_[b];
@@ -79,3 +153,5 @@ double body_shapes::distance(std::size_t a, const posetween::rigidd& xa, std::si
 }
 
 }  // namespace posetween::scene
+
+#endif  // POSETWEEN_HAVE_FCL

@@ -34,6 +34,10 @@ class body_shapes {
   /// their distance (no mesh query).
   double distance(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
                   double enough) const;
+  /// Whether bodies a and b in the poses xa and xb are at least `gap`
+  /// apart (false: some pair of their triangles is closer). Faster than
+  /// distance: it stops at the first pair found closer.
+  bool apart(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb, double gap) const;
   /// The number of mesh queries made so far.
   std::size_t queries() const { return queries_; }
 

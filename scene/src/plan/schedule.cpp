@@ -113,6 +113,7 @@ class free_planner {
   bool place_led(std::size_t a);
   bool clear_at(std::size_t a, const vec3d& slide, bool next) const;
   void accept(std::size_t a, const body_timing& t);
+  void unplan_from(std::size_t i, std::deque<std::size_t>& queue);
 
   segment_planner& sp_;
   const std::vector<double>& ranks_;
@@ -207,10 +208,17 @@ void free_planner::accept(std::size_t a, const body_timing& t) {
 /// The earliest start at which t fits: on a grid of 1/8 window up to the
 /// moment every planned body is done (later, nothing changes), then
 /// refined by halving between the last start that failed and the first
-/// that fits, to 1/128 window. Nothing if it never fits.
+/// that fits, to 1/128 window. Nothing if it fits neither at once nor once
+/// every planned body is done.
 std::optional<double> free_planner::earliest(std::size_t a, body_timing t) {
-  double failed = -1;
-  for (double s = 0;; s += 0.125) {
+  // First the two ends: when a body is in the way for good, both fail (and
+  // so, nearly always, does every start between): this saves the scan.
+  t.start = 0;
+  if (fits(a, t, nullptr)) return 0.0;
+  t.start = makespan_;
+  if (!fits(a, t, nullptr)) return std::nullopt;
+  double failed = 0;
+  for (double s = 0.125;; s += 0.125) {
     t.start = std::min(s, makespan_);
     if (fits(a, t, nullptr)) break;
     failed = t.start;
@@ -243,7 +251,7 @@ bool free_planner::clear_at(std::size_t a, const vec3d& slide, bool next) const 
   x.translation += slide;
   for (std::size_t b = 0; b < sp_.size(); ++b) {
     if (b == a || !here.meets(sp_.still_box(b, next))) continue;
-    if (sp_.distance(a, x, b, sp_.track_of(b).at(next ? 1 : 0), sp_.clearance()) < sp_.clearance()) return false;
+    if (!sp_.apart(a, x, b, sp_.track_of(b).at(next ? 1 : 0), sp_.clearance())) return false;
   }
   return true;
 }
@@ -288,37 +296,64 @@ bool free_planner::place_led(std::size_t a) {
   return true;
 }
 
+/// Returns the planned bodies from sequence_[i] on to the queue's front
+/// (in their order).
+void free_planner::unplan_from(std::size_t i, std::deque<std::size_t>& queue) {
+  for (std::size_t j = sequence_.size(); j-- > i;) {
+    const std::size_t b = sequence_[j];
+    state_[b] = waiting;
+    movers_[b] = sp_.at_rest(b);
+    boxes_[b] = sp_.still_box(b, false);
+    queue.push_front(b);
+  }
+  sequence_.resize(i);
+  makespan_ = 0;
+  for (const std::size_t b : sequence_) makespan_ = std::max(makespan_, movers_[b].end());
+}
+
+/// Prioritised planning in the blocking graph's order. A body that cannot
+/// move around those planned before it is tried once more before them
+/// (they are planned again after it); failing that, it stays in its first
+/// key pose, and the bodies planned before it that now meet it are planned
+/// again (after it), so that the result is free.
 void free_planner::run() {
   std::deque<std::size_t> queue;
   for (const std::size_t a : blocking_order()) queue.push_back(a);
   blockers_.assign(sp_.size(), {});
+  std::vector<char> promoted(sp_.size(), 0);
   while (!queue.empty()) {
     const std::size_t a = queue.front();
     queue.pop_front();
     if (place(a, body_timing{}) || place_led(a)) continue;
+    std::size_t from = sequence_.size();
+    if (!promoted[a]) {  // once: plan it before the first planned body in its way
+      promoted[a] = 1;
+      body_timing t;
+      t.start = makespan_;
+      std::vector<std::size_t> in_way;
+      fits(a, t, &in_way);
+      for (std::size_t i = 0; i < sequence_.size(); ++i)
+        if (std::find(in_way.begin(), in_way.end(), sequence_[i]) != in_way.end()) from = std::min(from, i);
+      if (from < sequence_.size()) {
+        unplan_from(from, queue);
+        queue.push_front(a);
+        continue;
+      }
+    }
     state_[a] = not_freed;
     movers_[a] = sp_.at_rest(a);
     boxes_[a] = sp_.still_box(a, false);
     // The first planned body that now meets it, and every one after it
     // (they were planned around those before), are planned again.
-    std::size_t i = 0;
-    while (i < sequence_.size()) {
-      const mover& mb = movers_[sequence_[i]];
+    from = 0;
+    while (from < sequence_.size()) {
+      const mover& mb = movers_[sequence_[from]];
       if (sp_.sweep(mb).meets(boxes_[a]) &&
-          sp_.certify(sequence_[i], mb, a, movers_[a], mb.t.start, mb.end() + 1).contact)
+          sp_.certify(sequence_[from], mb, a, movers_[a], mb.t.start, mb.end() + 1).contact)
         break;
-      ++i;
+      ++from;
     }
-    for (std::size_t j = sequence_.size(); j-- > i;) {
-      const std::size_t b = sequence_[j];
-      state_[b] = waiting;
-      movers_[b] = sp_.at_rest(b);
-      boxes_[b] = sp_.still_box(b, false);
-      queue.push_front(b);
-    }
-    sequence_.resize(i);
-    makespan_ = 0;
-    for (const std::size_t b : sequence_) makespan_ = std::max(makespan_, movers_[b].end());
+    unplan_from(from, queue);
   }
   for (std::size_t a = 0; a < sp_.size(); ++a) {
     if (state_[a] != not_freed) continue;
@@ -355,26 +390,41 @@ std::vector<mover> staggered(const segment_planner& sp, const std::vector<double
   return out;
 }
 
+/// The smallest distance met at the frames, and where.
+struct least_distance {
+  double d = std::numeric_limits<double>::infinity();
+  double f = 0;
+  std::size_t a = 0, b = 0;
+};
+
 /// Frames of the segment (its last only for the last segment) at which a
-/// pair outside its exemptions is closer than the clearance.
+/// pair outside its exemptions is closer than the clearance; with `least`,
+/// the smallest distance of such pairs at those frames.
 std::size_t contact_frames(segment_planner& sp, const std::vector<mover>& m, double makespan,
-                           const std::vector<std::pair<std::size_t, std::size_t>>& pairs, bool last) {
-  const track* any = nullptr;
-  for (std::size_t b = 0; b < sp.size() && !any; ++b) any = &sp.track_of(b);
+                           const std::vector<std::pair<std::size_t, std::size_t>>& pairs, bool last,
+                           least_distance* least) {
+  const track& any = sp.track_of(0);
   std::size_t count = 0;
-  const long frames = long(any->df) + (last ? 1 : 0);
+  const long frames = long(any.df) + (last ? 1 : 0);
   for (long k = 0; k < frames; ++k) {
-    const double f = double(k) / any->df * makespan;
+    const double f = double(k) / any.df * makespan;
+    bool contact = false;
     for (const auto& [a, b] : pairs) {
       if (((m[a].at_first(f) || m[b].at_first(f)) && sp.exempt_first(a, b)) ||
           ((m[a].at_next(f) || m[b].at_next(f)) && sp.exempt_next(a, b)))
         continue;
       if ((m[a].at_first(f) && m[b].at_first(f)) || (m[a].at_next(f) && m[b].at_next(f))) continue;
-      if (sp.distance(a, m[a].pose(f), b, m[b].pose(f), sp.clearance()) < sp.clearance()) {
-        ++count;
-        break;
+      const rigidd xa = m[a].pose(f), xb = m[b].pose(f);
+      if (least && !sp.apart(a, xa, b, xb, least->d)) {
+        const double d = sp.distance(a, xa, b, xb);
+        if (d < least->d) *least = {d, f, a, b};
+      }
+      if (!contact && !sp.apart(a, xa, b, xb, sp.clearance())) {
+        contact = true;
+        if (!least) break;
       }
     }
+    count += contact ? 1 : 0;
   }
   return count;
 }
@@ -409,25 +459,25 @@ void check_segment(segment_planner& sp, const segment_result& r, bool last, cons
   const auto near_all = near_pairs(sp, all);
   for (const auto& [a, b] : near_all)
     if (sp.certify(a, all[a], b, all[b], 0, 1).contact) ++rec.contact_pairs_together;
-  rec.contact_frames_together += contact_frames(sp, all, 1, near_all, last);
+  rec.contact_frames_together += contact_frames(sp, all, 1, near_all, last, nullptr);
   const auto near = near_pairs(sp, r.movers);
-  sp.record = true;
   const track& any = sp.track_of(0);
   const auto frame_of = [&](double f) { return any.f0 + f / r.makespan * any.df; };
+  sp.record = true;
   for (const auto& [a, b] : near) {
     const verdict v = sp.certify(a, r.movers[a], b, r.movers[b], 0, r.makespan);
     if (v.contact) rec.contacts.push_back({plan.bodies()[a].name, plan.bodies()[b].name, frame_of(v.at), 0});
   }
   sp.record = false;
-  rec.contact_frames += contact_frames(sp, r.movers, r.makespan, near, last);
+  least_distance least;
+  rec.contact_frames += contact_frames(sp, r.movers, r.makespan, near, last, &least);
   rec.frames_checked += std::size_t(any.df) + (last ? 1 : 0);
   rec.intervals_checked += sp.intervals;
-  if (sp.least < rec.least_clearance) {
-    rec.least_clearance = sp.least;
-    rec.least = {plan.bodies()[sp.least_pair.first].name, plan.bodies()[sp.least_pair.second].name,
-                 frame_of(sp.least_at), sp.least};
+  sp.intervals = 0;
+  if (least.d < rec.least_clearance) {
+    rec.least_clearance = least.d;
+    rec.least = {plan.bodies()[least.a].name, plan.bodies()[least.b].name, frame_of(least.f), least.d};
   }
-  rec.least_bound = std::min(rec.least_bound, sp.least_bound);
   for (const bool next : {false, true})
     for (const auto& [a, b] : sp.contacts(next))
       (next ? rec.exempt_end : rec.exempt_start)
@@ -508,7 +558,7 @@ schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spe
   rec.mode = name_of(spec);
   rec.order = spec.order;
   rec.clearance = spec.clearance * plan.diagonal();
-  rec.least_clearance = rec.least_bound = std::numeric_limits<double>::infinity();
+  rec.least_clearance = std::numeric_limits<double>::infinity();
   std::vector<std::vector<std::vector<std::size_t>>> blockers;
   for (std::size_t s = 0; s + 1 < plan.keys().size(); ++s) {
     segment_planner sp(plan, shapes, s, rec.clearance, cancelled);
@@ -518,15 +568,19 @@ schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spe
       r.blockers.assign(sp.size(), {});
     } else {
       free_planner fp(sp, ranks, (all.lo + all.hi) * 0.5);
+      if (std::getenv("PT_DEBUG")) fprintf(stderr, "contacts: %zu queries %.3f s\n", shapes.queries(), std::chrono::duration<double>(clock::now() - t0).count());
       fp.run();
       r.movers = fp.movers();
       r.makespan = std::max(1.0, fp.makespan());
       r.blockers = fp.blockers();
     }
+    if (std::getenv("PT_DEBUG")) fprintf(stderr, "planned: %zu queries %.3f s\n", shapes.queries(), std::chrono::duration<double>(clock::now() - t0).count());
     check_segment(sp, r, s + 2 == plan.keys().size(), plan, rec);
+    if (std::getenv("PT_DEBUG")) fprintf(stderr, "checked: %zu queries %.3f s\n", shapes.queries(), std::chrono::duration<double>(clock::now() - t0).count());
     out.timings.push_back(in_fractions(r, sp));
     blockers.push_back(std::move(r.blockers));
   }
+  rec.least_bound = rec.contacts.empty() ? rec.clearance / 2 : 0;
   record_parts(plan, out.timings, blockers, rec);
   report_not_freed(plan, spec, out);
   rec.distance_queries = shapes.queries();

@@ -125,7 +125,7 @@ void segment_planner::find_key_contacts(bool next) {
   for (const auto& [a, b] : overlapping(boxes)) {
     if (!moves(a) && !moves(b)) continue;  // two bodies at rest never need checking
     const rigidd xa = tracks_[a].at(next ? 1 : 0), xb = tracks_[b].at(next ? 1 : 0);
-    if (shapes_.distance(a, xa, b, xb, clearance_) < clearance_) {
+    if (!shapes_.apart(a, xa, b, xb, clearance_)) {
       (next ? next_ : first_).insert(key_of(a, b));
       (next ? next_list_ : first_list_).emplace_back(a, b);
     }
@@ -152,11 +152,11 @@ verdict segment_planner::certify(std::size_t a, const mover& ma, std::size_t b, 
   return {};
 }
 
-/// Halving: closer than the clearance at an interval's middle is contact;
-/// the interval is free where that distance exceeds both bodies' travel
-/// from there plus half the clearance (so that every point of it is more
-/// than half the clearance apart, and no grazing pair needs endless
-/// halving); otherwise its halves are checked.
+/// Halving: an interval is free where the bodies at its middle are farther
+/// apart than both bodies' travel from there plus half the clearance (so
+/// that they stay more than half the clearance apart all through it, and a
+/// grazing pair needs no endless halving); closer than the clearance at
+/// the middle is contact; otherwise its halves are checked.
 verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1) {
   std::vector<std::pair<double, double>> stack{{f0, f1}};
   while (!stack.empty()) {
@@ -165,20 +165,12 @@ verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, co
     const double mid = (lo + hi) / 2;
     const double reach =
         std::max(ma.travel(lo, mid), ma.travel(mid, hi)) + std::max(mb.travel(lo, mid), mb.travel(mid, hi));
-    const double d = shapes_.distance(a, ma.pose(mid), b, mb.pose(mid), reach + clearance_ / 2);
-    if (record && d < least) {
-      least = d;
-      least_at = mid;
-      least_pair = {a, b};
-    }
-    if (d < clearance_ || hi - lo < 1e-9) return {true, mid};
-    if (d - reach >= clearance_ / 2) {  // so leaves stay about half a clearance of travel long
-      if (record) {
-        ++intervals;
-        least_bound = std::min(least_bound, d - reach);
-      }
+    const rigidd xa = ma.pose(mid), xb = mb.pose(mid);
+    if (shapes_.apart(a, xa, b, xb, reach + clearance_ / 2)) {
+      intervals += record ? 1 : 0;
       continue;
     }
+    if (!shapes_.apart(a, xa, b, xb, clearance_) || hi - lo < 1e-9) return {true, mid};
     if (cancelled_ && cancelled_()) throw interrupted_error("interrupted");
     stack.emplace_back(mid, hi);
     stack.emplace_back(lo, mid);

@@ -88,8 +88,11 @@ class segment_planner {
   /// Certified over [f0, f1]: does the pair come closer than the clearance
   /// (outside its exemptions)?
   verdict certify(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1);
-  double distance(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb, double enough) const {
-    return shapes_.distance(a, xa, b, xb, enough);
+  bool apart(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb, double gap) const {
+    return shapes_.apart(a, xa, b, xb, gap);
+  }
+  double distance(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb) const {
+    return shapes_.distance(a, xa, b, xb, std::numeric_limits<double>::infinity());
   }
   bool exempt_first(std::size_t a, std::size_t b) const { return first_.count(key_of(a, b)) > 0; }
   bool exempt_next(std::size_t a, std::size_t b) const { return next_.count(key_of(a, b)) > 0; }
@@ -105,12 +108,9 @@ class segment_planner {
   double clearance() const { return clearance_; }
   double radius(std::size_t b) const { return shapes_.radius(b); }
 
-  /// The final check's figures, collected while `record` is set.
+  /// The certified intervals, counted while `record` is set.
   bool record = false;
   std::size_t intervals = 0;
-  double least = std::numeric_limits<double>::infinity(), least_bound = std::numeric_limits<double>::infinity();
-  double least_at = 0;
-  std::pair<std::size_t, std::size_t> least_pair{0, 0};
 
  private:
   static std::uint64_t key_of(std::size_t a, std::size_t b) {

@@ -66,9 +66,11 @@ struct schedule_record {
   std::size_t contact_frames = 0, contact_frames_together = 0;  ///< frames with a non-exempt contact
   std::vector<schedule_pair> contacts;           ///< certified check of the result: pairs that touch
   std::size_t contact_pairs_together = 0;        ///< the same check if every part moved together
-  double least_clearance = 0;   ///< the smallest distance met between non-exempt moving pairs
-  double least_bound = 0;       ///< the certified lower bound over every interval
-  schedule_pair least;          ///< where the smallest distance was met
+  double least_clearance = 0;   ///< the smallest distance of non-exempt pairs at the output frames
+  schedule_pair least;          ///< where it was met
+  /// Certified: non-exempt pairs are never closer than this (half the
+  /// clearance when no pair touches; 0 otherwise).
+  double least_bound = 0;
   std::vector<schedule_pair> exempt_start, exempt_end;  ///< closer than the clearance in a key pose
   std::vector<std::string> not_freed;
   double seconds = 0;

@@ -1,0 +1,264 @@
+"""--schedule end to end: tween_cli on scenes of parts that must wait for
+each other, leave along an axis, cannot be freed, or tunnel through a wall
+between two frames. The frames it writes are checked independently: the
+boxes never rotate, so two of them overlap exactly when their bounding
+boxes do (numpy), and the rings and pegs are checked against START.
+
+Environment: TWEEN_CLI."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+import meshfiles as mf  # noqa: E402
+import schedule_scenes as sc  # noqa: E402
+
+CLI = os.environ["TWEEN_CLI"]
+
+
+def run(*args):
+    p = subprocess.run([CLI] + [str(a) for a in args], capture_output=True, text=True, timeout=600)
+    return p.returncode, p.stdout, p.stderr
+
+
+def frames_of(folder, n):
+    return [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in range(n)]
+
+
+def box_gaps(frame, count, per=8):
+    """The least separation (along the best axis) between any two of
+    `count` axis-aligned boxes of `per` vertices each; negative: overlap."""
+    lo = frame[: count * per].reshape(count, per, 3).min(1)
+    hi = frame[: count * per].reshape(count, per, 3).max(1)
+    gap = np.maximum(lo[:, None, :] - hi[None, :, :], lo[None, :, :] - hi[:, None, :]).max(2)
+    np.fill_diagonal(gap, np.inf)
+    return gap.min()
+
+
+class schedule_case(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="tween_schedule_test_")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def scene(self, make, *args):
+        folder = os.path.join(self.dir, make.__name__)
+        os.makedirs(folder, exist_ok=True)
+        return make(folder, *args)
+
+    def tween(self, keys, n, *options, out="frames"):
+        folder = os.path.join(self.dir, out)
+        rc, stdout, err = run(*keys, "-n", n, "-o", os.path.join(folder, "f%03d.obj"), "--json", *options)
+        self.assertEqual(rc, 0, err)
+        return json.loads(stdout), frames_of(folder, n), err
+
+    def assert_keys_exact(self, keys, frames):
+        first = mf.read_obj(keys[0])[0]
+        last = mf.read_obj(keys[-1])[0]
+        diagonal = np.linalg.norm(first.max(0) - first.min(0))
+        np.testing.assert_allclose(frames[0], first, rtol=0, atol=1e-6 * diagonal)
+        np.testing.assert_allclose(frames[-1], last, rtol=0, atol=1e-6 * diagonal)
+
+
+class waiting(schedule_case):
+    def test_crossing_boxes_wait_no_longer_than_needed(self):
+        keys = self.scene(sc.cross)
+        _, together, _ = self.tween(keys, 61, out="together")
+        self.assertLess(min(box_gaps(f, 2) for f in together), 0, "moving together, the boxes meet")
+        report, frames, err = self.tween(keys, 61, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual(s["mode"], "collision-free")
+        self.assertEqual(s["contacts"], [])
+        self.assertEqual(s["contact_frames"], 0)
+        self.assertEqual(s["together"]["contact_pairs"], 1)
+        self.assertGreater(s["together"]["contact_frames"], 0)
+        self.assertGreater(min(box_gaps(f, 2) for f in frames), 0)
+        # One box waits until the other has crossed: the second starts once
+        # the first's far face has passed (x = 1 at t = 1/3 of 6 units, plus
+        # the clearance), so the shot is about 4/3 of one motion, no more.
+        self.assertGreater(s["shot_ratio"][0], 4 / 3)
+        self.assertLess(s["shot_ratio"][0], 4 / 3 + 0.05)
+        self.assertFalse(any(p["lead_out"] for p in s["parts"]))
+        self.assert_keys_exact(keys, frames)
+        self.assertIn("--schedule collision-free: the shot is", err)
+
+    def test_boxes_swapping_places_sidestep_in_one_motion(self):
+        keys = self.scene(sc.swap)
+        report, frames, _ = self.tween(keys, 61, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual(s["contacts"], [])
+        self.assertEqual(s["shot_ratio"], [1.0])
+        self.assertEqual(sum(p["lead_out"] for p in s["parts"]), 1)
+        self.assertGreater(min(box_gaps(f, 2) for f in frames), 0)
+        self.assert_keys_exact(keys, frames)
+
+    def test_three_keys_every_key_exact(self):
+        folder = os.path.join(self.dir, "three")
+        os.makedirs(folder)
+        a, f = sc.box((-3, 0, 0))
+        b, _ = sc.box((0, -3, 0))
+        keys = sc.keys(folder, [[("east", a, f), ("north", b, f)],
+                                [("east", a + [6, 0, 0], f), ("north", b + [0, 6, 0], f)],
+                                [("east", a, f), ("north", b, f)]])
+        report, frames, _ = self.tween(keys, 61, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual(len(s["shot_ratio"]), 2)
+        self.assertEqual(s["contact_frames"], 0)
+        self.assertGreater(min(box_gaps(fr, 2) for fr in frames), 0)
+        for k, frame in zip((0, 30, 60), keys):
+            np.testing.assert_allclose(frames[k], mf.read_obj(frame)[0], rtol=0, atol=1e-9)
+        for p in s["parts"]:
+            self.assertEqual(len(p["start"]), 2)
+            self.assertGreaterEqual(p["start"][1], 30)
+            self.assertLessEqual(p["end"][0], 30)
+
+
+class leaving(schedule_case):
+    def test_peg_leaves_its_hole_along_its_axis(self):
+        keys = self.scene(sc.peg, False)
+        report, frames, _ = self.tween(keys, 31, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual(s["contacts"], [])
+        self.assertEqual(s["shot_ratio"], [1.0])
+        self.assertFalse(any(p["lead_out"] for p in s["parts"]))
+        self.assertEqual(s["together"]["contact_pairs"], 0)
+
+    def test_peg_that_turns_is_led_out_first(self):
+        keys = self.scene(sc.peg, True)
+        start = mf.read_obj(keys[0])[0]
+        report, frames, _ = self.tween(keys, 41, "--schedule", "collision-free")
+        s = report["schedule"]
+        peg = next(p for p in s["parts"] if p["name"] == "peg")
+        self.assertTrue(peg["lead_out"])
+        self.assertEqual(s["contacts"], [])
+        self.assertEqual(s["together"]["contact_pairs"], 1, "turning in place, it cuts the block")
+        # During its lead-out the peg only slides: the same shape, moved.
+        peg_start = start[96:]  # after the block's 96 vertices
+        for k in range(1, 5):  # the lead-out takes the first quarter of the peg's window
+            d = frames[k][96:] - peg_start
+            np.testing.assert_allclose(d, np.broadcast_to(d[0], d.shape), rtol=0, atol=1e-9)
+        self.assert_keys_exact(keys, frames)
+
+
+class not_freed(schedule_case):
+    def test_interlocked_rings_stay_and_are_named(self):
+        keys = self.scene(sc.rings)
+        start = mf.read_obj(keys[0])[0]
+        report, frames, err = self.tween(keys, 11, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual(sorted(s["not_freed"]), ["ring_a", "ring_b"])
+        blockers = {p["name"]: p["blockers"] for p in s["parts"]}
+        self.assertEqual(blockers, {"ring_a": ["ring_b"], "ring_b": ["ring_a"]})
+        for frame in frames:  # written as floats
+            np.testing.assert_allclose(frame, start, rtol=0, atol=1e-6)
+        self.assertIn("part 'ring_a' cannot move", err)
+        self.assertIn("'ring_b'", err)
+        self.assertEqual(len(report["warnings"]), 2)
+
+    def test_strict_exits_1_and_writes_nothing(self):
+        keys = self.scene(sc.rings)
+        out = os.path.join(self.dir, "strict")
+        rc, _, err = run(*keys, "-n", 11, "-o", os.path.join(out, "f%03d.obj"), "--schedule", "collision-free:strict")
+        self.assertEqual(rc, 1)
+        self.assertIn("ring_a", err)
+        self.assertIn("collision-free:strict", err)
+        self.assertFalse(os.path.exists(out) and os.listdir(out))
+
+
+class certified(schedule_case):
+    def test_tunnelling_box_is_caught_between_frames(self):
+        keys = self.scene(sc.tunnel)
+        # Two frames: the start and the end are clear of the wall, so a
+        # check at the frames alone sees nothing.
+        report, frames, _ = self.tween(keys, 2, "--schedule", "collision-free")
+        self.assertGreater(min(box_gaps(f, 2) for f in frames), 0)
+        s = report["schedule"]
+        self.assertEqual(s["together"]["contact_frames"], 0)
+        self.assertEqual(s["together"]["contact_pairs"], 1, "the certified check finds it between the frames")
+        self.assertTrue(next(p for p in s["parts"] if p["name"] == "box")["lead_out"])
+        self.assertEqual(s["contacts"], [])
+        # Drawn densely, the planned motion keeps clear of the wall.
+        _, dense, _ = self.tween(keys, 121, "--schedule", "collision-free", out="dense")
+        self.assertGreater(min(box_gaps(f, 2) for f in dense), 0)
+
+    def test_64_boxes_grid_to_sphere(self):
+        keys = self.scene(sc.grid_to_sphere, 64)
+        _, together, _ = self.tween(keys, 41, out="together")
+        self.assertLess(min(box_gaps(f, 64) for f in together), 0)
+        report, frames, _ = self.tween(keys, 41, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual(s["contacts"], [])
+        self.assertEqual(s["not_freed"], [])
+        self.assertGreater(s["together"]["contact_frames"], 0)
+        self.assertGreater(min(box_gaps(f, 64) for f in frames), 0)
+        self.assertLessEqual(s["shot_ratio"][0], 2.0)
+        self.assert_keys_exact(keys, frames)
+
+
+class stagger_and_errors(schedule_case):
+    def test_stagger_frames_and_seconds(self):
+        keys = self.scene(sc.cross)
+        report, frames, _ = self.tween(keys, 31, "--schedule", "stagger:10", "--order", "name")
+        parts = {p["name"]: p for p in report["schedule"]["parts"]}
+        self.assertEqual((parts["east"]["start"], parts["east"]["end"]), ([0.0], [20.0]))
+        self.assertEqual((parts["north"]["start"], parts["north"]["end"]), ([10.0], [30.0]))
+        self.assert_keys_exact(keys, frames)
+        seconds, _, _ = self.tween(keys, 31, "--schedule", "stagger:0.5s", "--fps", 20, "--order", "name", out="s")
+        self.assertEqual(seconds["schedule"]["parts"], report["schedule"]["parts"])
+        order = os.path.join(self.dir, "order.txt")
+        with open(order, "w") as f:
+            f.write("# north first\nnorth\n\neast\n")
+        by_file, _, _ = self.tween(keys, 31, "--schedule", "stagger:10", "--order", order, out="o")
+        self.assertEqual(next(p for p in by_file["schedule"]["parts"] if p["name"] == "north")["start"], [0.0])
+
+    def test_together_is_byte_for_byte_todays(self):
+        keys = self.scene(sc.cross)
+        outs = []
+        for i, extra in enumerate(([], ["--schedule", "together"])):
+            path = os.path.join(self.dir, "a%d.glb" % i)
+            rc, _, err = run(*keys, "-n", 20, "-o", path, *extra)
+            self.assertEqual(rc, 0, err)
+            outs.append(open(path, "rb").read())
+        self.assertEqual(outs[0], outs[1])
+
+    def fails(self, code, keys, *options, says=()):
+        out = os.path.join(self.dir, "bad")
+        rc, stdout, err = run(*keys, "-n", 31, "-o", os.path.join(out, "f%03d.obj"), *options)
+        self.assertEqual(rc, code, err)
+        for s in says:
+            self.assertIn(s, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertFalse(os.path.exists(out) and os.listdir(out), "no output")
+
+    def test_errors(self):
+        keys = self.scene(sc.cross)
+        single = os.path.join(self.dir, "single")
+        os.makedirs(single)
+        v, f = sc.box((0, 0, 0))
+        one = sc.keys(single, [[("only", v, f)], [("only", v + 1, f)]])
+        self.fails(2, one, "--schedule", "collision-free", says=["is one part", "key0.obj"])
+        self.fails(2, keys, "--schedule", "collision-free", "--parts", "whole", says=["is one part"])
+        self.fails(2, keys, "--schedule", "sideways", says=["--schedule: 'sideways' is not together"])
+        self.fails(2, keys, "--schedule", "stagger:-1", says=["--schedule"])
+        self.fails(2, keys, "--schedule", "stagger:20", says=["raise -n or lower the delay"])
+        self.fails(2, keys, "--schedule", "collision-free", "--clearance", "-1", says=["--clearance"])
+        missing = os.path.join(self.dir, "no_such_order.txt")
+        self.fails(1, keys, "--schedule", "stagger:1", "--order", missing, says=[missing])
+        partial = os.path.join(self.dir, "partial.txt")
+        with open(partial, "w") as fh:
+            fh.write("east\nwest\n")
+        self.fails(2, keys, "--schedule", "stagger:1", "--order", partial, says=["no part is named 'west'"])
+        with open(partial, "w") as fh:
+            fh.write("east\n")
+        self.fails(2, keys, "--schedule", "stagger:1", "--order", partial, says=["part 'north' is not listed"])
+
+
+if __name__ == "__main__":
+    unittest.main()
