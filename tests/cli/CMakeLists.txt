@@ -17,3 +17,9 @@ foreach(group frames gltf report_and_usage bad_input hostile keys scenes matchin
   set_tests_properties(cli.${group} PROPERTIES LABELS cli ENVIRONMENT
     "TWEEN_CLI=$<TARGET_FILE:tween_cli>;DRACO_ENCODE=$<TARGET_FILE:draco_encode>;GLTF_VALIDATE=${PROJECT_SOURCE_DIR}/tests/gltf/validate.js;EXAMPLE_DATA=${PROJECT_SOURCE_DIR}/examples/data")
 endforeach()
+# --schedule (tests/cli/test_schedule.py): scenes of parts that wait, lead
+# out, cannot be freed or tunnel between frames.
+add_test(NAME cli.schedule
+         COMMAND ${POSETWEEN_TEST_PYTHON} -W ignore::ResourceWarning -m unittest -v test_schedule
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.schedule PROPERTIES LABELS cli ENVIRONMENT "TWEEN_CLI=$<TARGET_FILE:tween_cli>")

@@ -124,6 +124,7 @@ class free_planner {
   std::vector<std::vector<std::size_t>> blockers_;
   std::vector<std::size_t> sequence_;  // the planned bodies, in the order planned
   double makespan_ = 0;
+  bool conservative_ = true;  // fits() keeps clear of the bodies not yet planned, in their first key poses
 };
 
 /// The blocking graph's topological order: a's own motion meeting b in its
@@ -184,11 +185,12 @@ bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::si
   const box sa = sp_.sweep(ma);
   bool ok = true;
   for (std::size_t b = 0; b < sp_.size(); ++b) {
-    if (b == a || (state_[b] == waiting && sp_.moves(b)) || !sa.meets(boxes_[b])) continue;
+    const bool later = state_[b] == waiting && sp_.moves(b);
+    if (b == a || (later && !conservative_) || !sa.meets(boxes_[b])) continue;
     const bool moving = state_[b] == planned;
     const mover& mb = movers_[b];
     const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
-    const double f1 = moving ? std::max(ma.end(), mb.end()) : ma.end() + 1;
+    const double f1 = moving ? std::max(ma.end(), mb.end()) : later ? ma.end() : ma.end() + 1;
     if (!sp_.certify(a, ma, b, mb, f0, f1).contact) continue;
     ok = false;
     if (!blockers) return false;
@@ -258,9 +260,10 @@ bool free_planner::clear_at(std::size_t a, const vec3d& slide, bool next) const 
 
 /// Body a with a straight lead-out, a lead-in, or both (the lead-in is the
 /// lead-out turned by the body's own rotation: it leaves and arrives the
-/// same way), each over a quarter of its window, along the first direction
-/// and length that fit: away from the scene's centre, along its travel or
-/// against it, then along the axes; 0.5 to 6 times the body's radius.
+/// same way), each over a quarter of its window: of the directions away
+/// from the scene's centre, along its travel or against it and along the
+/// axes, each with its shortest slide that fits (1, 2 or 4 times the
+/// body's radius), the one that lets it start first.
 bool free_planner::place_led(std::size_t a) {
   const track& ta = sp_.track_of(a);
   const vec3d pivot = ta.plan->bodies()[a].pivot;
@@ -278,7 +281,7 @@ bool free_planner::place_led(std::size_t a) {
   std::optional<body_timing> best;
   for (const int kind : {0, 1, 2})  // out, in, both: each direction's shortest slide that fits
     for (const vec3d& d : dirs)
-      for (const double k : {0.5, 1.0, 2.0, 3.0, 4.0, 6.0}) {
+      for (const double k : {1.0, 2.0, 4.0}) {
         if (best && best->start == 0) break;  // nothing starts earlier
         const vec3d out = d * (k * sp_.radius(a)), in = turn.rotate(out);
         if ((kind != 1 && !clear_at(a, out, false)) || (kind != 0 && !clear_at(a, in, true))) continue;
@@ -324,7 +327,12 @@ void free_planner::run() {
   while (!queue.empty()) {
     const std::size_t a = queue.front();
     queue.pop_front();
+    conservative_ = true;
     if (place(a, body_timing{}) || place_led(a)) continue;
+    conservative_ = false;  // then around the planned bodies only: the rest will keep clear of it
+    const bool placed = place(a, body_timing{}) || place_led(a);
+    conservative_ = true;
+    if (placed) continue;
     std::size_t from = sequence_.size();
     if (!promoted[a]) {  // once: plan it before the first planned body in its way
       promoted[a] = 1;
