@@ -249,7 +249,7 @@ class stagger_and_errors(schedule_case):
         self.fails(2, one, "--schedule", "stagger:2", "--parts", "whole", says=["is one part"])
         self.fails(2, keys, "--schedule", "sideways", says=["--schedule: 'sideways' is not together"])
         self.fails(2, keys, "--schedule", "stagger:-1", says=["--schedule"])
-        self.fails(2, keys, "--schedule", "stagger:20", says=["raise -n or lower the delay"])
+        self.fails(2, keys, "--schedule", "stagger:30", says=["raise -n or lower the delay"])
         self.fails(2, keys, "--schedule", "collision-free", "--clearance", "-1", says=["--clearance"])
         missing = os.path.join(self.dir, "no_such_order.txt")
         self.fails(1, keys, "--schedule", "stagger:1", "--order", missing, says=[missing])
