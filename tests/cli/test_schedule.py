@@ -235,8 +235,8 @@ class stagger_and_errors(schedule_case):
         self.assertEqual(rc, code, err)
         for s in says:
             self.assertIn(s, err)
-        lines = err.strip().splitlines()  # the reason (and, for a usage error, the pointer to --help)
-        self.assertEqual(len(lines), 2 if code == 2 else 1, err)
+        said = [line for line in err.splitlines() if line.startswith(("tween_cli: error", "tween_cli: usage"))]
+        self.assertEqual(len(said), 1, err)  # one reason (after any progress lines)
         self.assertFalse(os.path.exists(out) and os.listdir(out), "no output")
 
     def test_errors(self):
