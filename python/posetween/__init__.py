@@ -61,6 +61,9 @@ def tween(
     match: str = "auto",
     symmetry: str = "error",
     end_condition: str = "chord",
+    schedule: str = "together",
+    order: str = "distance",
+    clearance: float = 1e-3,
     verbose: bool = False,
     progress: Optional[Callable[[int, int], Any]] = None,
 ) -> Dict[str, Any]:
@@ -72,7 +75,9 @@ def tween(
     Every other keyword is the tween_cli option of the same name (--frames, --motion,
     --pivot ('centroid', 'origin' or (x, y, z)), --tolerance, --fps, --start-number,
     --frame-range (first, last), --precision, --threads, --interp, --key-frames [...],
-    --ease, --turns [...], --parts, --match-parts, --match, --symmetry, --end-condition),
+    --ease, --turns [...], --parts, --match-parts, --match, --symmetry, --end-condition,
+    --schedule ('together', 'stagger:D', 'collision-free', 'collision-free:strict'),
+    --order, --clearance),
     with the same defaults and meaning (docs/cli.md).
     verbose: print tween_cli's messages to stderr ("posetween: ...").
     progress: called as progress(done, total) while frames are written.
@@ -86,7 +91,8 @@ def tween(
         "motion": motion, "pivot": pivot, "tolerance": tolerance, "fps": fps, "start_number": start_number,
         "frame_range": frame_range, "precision": precision, "threads": threads, "interp": interp,
         "key_frames": key_frames, "ease": ease, "turns": turns, "parts": parts, "match_parts": match_parts,
-        "match": match, "symmetry": symmetry, "end_condition": end_condition,
+        "match": match, "symmetry": symmetry, "end_condition": end_condition, "schedule": schedule,
+        "order": order, "clearance": clearance,
     }
     if isinstance(inputs, (str, bytes)):
         raise UsageError("inputs: give a list of pose files, not one string")

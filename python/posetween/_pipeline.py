@@ -119,11 +119,14 @@ def match(source: ArrayLike, target: ArrayLike, tolerance: Optional[float] = Non
 
 def _motion_options(frames: int, key_frames: Optional[Sequence[int]], interp: str, ease: str,
                     turns: Optional[Sequence[int]], motion: str, pivot: Pivot, tolerance: float,
-                    end_condition: str) -> List[str]:
-    """The motion keywords as tween_cli's options (--name=value: a value may start with '-')."""
+                    end_condition: str, schedule: Optional[Dict[str, Any]] = None) -> List[str]:
+    """The motion keywords as tween_cli's options (--name=value: a value may start with '-');
+    schedule: the schedule keywords (schedule, order, clearance, fps), if any."""
     out = ["--frames=%d" % int(frames), "--interp=" + interp, "--ease=" + ease, "--motion=" + motion,
            "--pivot=" + arrays.pivot_text(pivot), "--tolerance=" + repr(float(tolerance)),
            "--end-condition=" + end_condition]
+    for key, value in (schedule or {}).items():
+        out.append("--%s=%s" % (key, repr(float(value)) if isinstance(value, float) else str(value)))
     if key_frames is not None:
         out.append("--key-frames=" + (arrays.integers_text(key_frames) or ""))
     if turns is not None:
@@ -180,12 +183,15 @@ class Plan:
                  interp: str = "linear", ease: str = "linear", turns: Optional[Sequence[int]] = None,
                  motion: str = "decoupled", pivot: Pivot = None, tolerance: float = 1e-4,
                  end_condition: str = "chord", parts: Optional[ArrayLike] = None,
-                 names: Optional[Sequence[str]] = None) -> None:
+                 names: Optional[Sequence[str]] = None, schedule: str = "together", order: str = "distance",
+                 clearance: float = 1e-3, fps: float = 24) -> None:
         keys = [np.ascontiguousarray(arrays.points(p, "poses[%d]" % j), np.float64) for j, p in enumerate(poses)]
         if names is not None and len(names) != len(keys):
             raise ValueError("names: %d names for %d poses" % (len(names), len(keys)))
         labels = _labels(parts, len(keys[0]) if keys else 0)
-        options = _motion_options(frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition)
+        timing = {"schedule": schedule, "order": order, "clearance": float(clearance), "fps": float(fps)}
+        options = _motion_options(frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition,
+                                  timing)
         pointers = (c_void_p * max(1, len(keys)))(*[k.ctypes.data for k in keys])
         counts = np.array([len(k) for k in keys] or [0], dtype=np.uintp)
         texts = native.texts(list(names)) if names is not None else None
@@ -211,7 +217,8 @@ class Plan:
                     match_parts: str = "auto", match: str = "auto", symmetry: str = "error", frames: int = 2,
                     key_frames: Optional[Sequence[int]] = None, interp: str = "linear", ease: str = "linear",
                     turns: Optional[Sequence[int]] = None, motion: str = "decoupled", pivot: Pivot = None,
-                    tolerance: float = 1e-4, end_condition: str = "chord") -> "Plan":
+                    tolerance: float = 1e-4, end_condition: str = "chord", schedule: str = "together",
+                    order: str = "distance", clearance: float = 1e-3, fps: float = 24) -> "Plan":
         """The plan of K scenes of parts, paired as tween_cli pairs files.
 
         scenes: K scenes (pt.read's, or dicts) with vertices (V, 3), optionally face_sizes
@@ -220,13 +227,17 @@ class Plan:
         names: what messages call each scene (default scenes[0], ...).
         parts, match_parts, match, symmetry: tween_cli's --parts, --match-parts, --match,
             --symmetry. The other keywords as Plan's. Vertices are START's (scenes[0]) order.
+        schedule, order, clearance: tween_cli's --schedule, --order, --clearance (fps: the
+            frame rate of stagger:Ds); what the schedule did is in .report["schedule"].
         """
         given = list(names) if names is not None else []
         if names is not None and len(given) != len(scenes):
             raise ValueError("names: %d names for %d scenes" % (len(given), len(scenes)))
         labels = given + ["scenes[%d]" % j for j in range(len(given), len(scenes))]
         handles = [_scene_handle(s, labels[j]) for j, s in enumerate(scenes)]
-        options = _motion_options(frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition)
+        timing = {"schedule": schedule, "order": order, "clearance": float(clearance), "fps": float(fps)}
+        options = _motion_options(frames, key_frames, interp, ease, turns, motion, pivot, tolerance, end_condition,
+                                  timing)
         options += ["--parts=" + parts, "--match-parts=" + match_parts, "--match=" + match, "--symmetry=" + symmetry]
         pointers = (c_void_p * max(1, len(handles)))(*[h.ptr.value for h in handles])
 

@@ -115,8 +115,22 @@ body_shapes::body_shapes(const mesh& start, const std::vector<part>& parts, cons
         for (std::size_t c = 2; c < start.face_sizes[f]; ++c)
           triangles.emplace_back(local[start.face_indices[first[f]]], local[start.face_indices[first[f] + c - 1]],
                                  local[start.face_indices[first[f] + c]]);
-    if (triangles.empty())
-      for (std::size_t i = 0; i < points.size(); ++i) triangles.emplace_back(i, i, i);
+    if (triangles.empty()) {  // points only: their bounding box in START (conservative), as 12 triangles
+      fcl::Vector3d lo = points.front(), hi = points.front();
+      for (const auto& q : points) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+      }
+      points.clear();
+      for (int c = 0; c < 8; ++c)
+        points.emplace_back(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z());
+      const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+      for (const auto& q : quads) {
+        triangles.emplace_back(q[0], q[1], q[2]);
+        triangles.emplace_back(q[0], q[2], q[3]);
+      }
+      for (const auto& q : points) r = std::max(r, q.norm());  // the box reaches farther than the points
+    }
     auto m = std::make_shared<model>();
     m->beginModel(int(triangles.size()), int(points.size()));
     m->addSubModel(points, triangles);

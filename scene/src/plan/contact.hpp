@@ -18,8 +18,9 @@ struct body;
 
 class body_shapes {
  public:
-  /// One model per body: the triangles of its parts' faces (fans), or a
-  /// point triangle per vertex for a body without faces, about its pivot.
+  /// One model per body: the triangles of its parts' faces (fans), or, for
+  /// a body without faces (points only), its bounding box in START; about
+  /// its pivot.
   /// Distances are exact to `abs_err` (which lets FCL stop early).
   body_shapes(const mesh& start, const std::vector<part>& parts, const std::vector<body>& bodies, double abs_err);
   ~body_shapes();

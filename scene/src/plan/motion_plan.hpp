@@ -141,6 +141,8 @@ class motion_plan {
     return residual(bd.keys[t + 1], key_positions(t + 1), bd.vertices[i], local_position(b, i));
   }
   void morph_weights(std::size_t b, double k, std::vector<double>& weights) const;
+  /// Without a schedule every body's weights are the same: body 0's.
+  void morph_weights(double k, std::vector<double>& weights) const { morph_weights(0, k, weights); }
 
  private:
   /// The segment of frame k and its eased fraction; `key` is set when k is a key frame.
