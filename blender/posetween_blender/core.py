@@ -214,6 +214,28 @@ def collection_scene(collection, depsgraph):
                       face_indices=np.concatenate(corners), parts=parts)
 
 
+def schedule_properties():
+    """--schedule, as the collections operator's and the panel's properties."""
+    from bpy.props import EnumProperty, FloatProperty
+    items = [("TOGETHER", "Together", "every part over the whole range"),
+             ("STAGGER", "Stagger", "each part Stagger frames after the one before (order: distance from the centre)"),
+             ("COLLISION_FREE", "Collision-free", "timed, and led out where needed, so that no two parts touch")]
+    return {"schedule": EnumProperty(name="Schedule", items=items, default="TOGETHER"),
+            "stagger": FloatProperty(name="Stagger", default=5.0, min=0.0, description="frames between parts' starts"),
+            "clearance": FloatProperty(name="Clearance", default=1e-3, min=0.0, precision=5,
+                                       description="closer than this (of the bounding-box diagonal) is contact")}
+
+
+SCHEDULE_PROPERTIES = schedule_properties()
+
+
+def schedule_text(props):
+    """The schedule property as tween_cli's --schedule."""
+    if props.schedule == "STAGGER":
+        return "stagger:%r" % float(props.stagger)
+    return "collision-free" if props.schedule == "COLLISION_FREE" else "together"
+
+
 def tween_collections(context, props):
     """The collections operator's work: every mesh object of START's collection keyed."""
     if context.mode != "OBJECT":
@@ -228,6 +250,8 @@ def tween_collections(context, props):
     try:
         plan = pt.Plan.from_scenes([s for _, s in built], names=names, parts="auto",
                                    match_parts=props.match_parts.lower(), match=props.match.lower(),
+                                   schedule=schedule_text(props), clearance=props.clearance,
+                                   fps=context.scene.render.fps / context.scene.render.fps_base,
                                    **motion_options(props, fs, fe))
     except pt.Error as e:
         raise TweenError(str(e))
@@ -249,8 +273,12 @@ def tween_collections(context, props):
             for o in objs_k:
                 o.hide_set(True)
                 o.hide_render = True
-    return "%d objects of '%s' keyed on frames %d-%d (%d rigid bodies; %s)" % (
-        len(objs), names[0], fs, fe, plan.bodies, "; ".join(plan.notes) or "matched")
+    timing = plan.report.get("schedule")
+    if timing:
+        timing = "; %s: the shot is %.3gx one part's motion, %d not freed (%s)" % (
+            timing["mode"], max(timing["shot_ratio"]), len(timing["not_freed"]), ", ".join(timing["not_freed"]) or "none")
+    return "%d objects of '%s' keyed on frames %d-%d (%d rigid bodies; %s%s)" % (
+        len(objs), names[0], fs, fe, plan.bodies, "; ".join(plan.notes) or "matched", timing or "")
 
 
 class LiveSlider:

@@ -84,6 +84,7 @@ class POSETWEEN_OT_tween_collections(TweenOperator, bpy.types.Operator):
     __annotations__ = {"start": StringProperty(name="Start", description="the collection that moves"),
                        "keys": StringProperty(name="Keys", description="the key collections, comma-separated, in order"),
                        "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO")}
+    __annotations__.update(core.SCHEDULE_PROPERTIES)
     work = core.tween_collections
 
     @classmethod
@@ -115,6 +116,7 @@ class POSETWEEN_settings(bpy.types.PropertyGroup):
                        "more_keys": StringProperty(name="More keys",
                                                    description="further key collections, comma-separated, in order"),
                        "match_parts": EnumProperty(name="Match parts", items=MATCH_PARTS, default="AUTO"),
+                       **core.SCHEDULE_PROPERTIES,
                        "use_scene_range": BoolProperty(name="Scene range", default=True, update=take_scene_range,
                                                        description="key the scene's frame range"),
                        "t": FloatProperty(name="t", min=0.0, max=1.0, default=0.0, update=slide,
@@ -175,11 +177,14 @@ class POSETWEEN_PT_panel(bpy.types.Panel):
         col.prop_search(s, "end", bpy.data, "collections", text="Key")
         col.prop(s, "more_keys", text="More keys")
         col.prop(s, "match_parts", text="Parts by")
+        col.prop(s, "schedule", text="Timing")
+        if s.schedule == "STAGGER":
+            col.prop(s, "stagger", text="Stagger")
         reason = core.collections_reason(s.start, key_names(s))
         row = col.row()
         row.enabled = reason is None
         op = row.operator(POSETWEEN_OT_tween_collections.bl_idname, icon="OUTLINER_COLLECTION")
-        pass_settings(op, s, SHARED + ("start", "match_parts"))
+        pass_settings(op, s, SHARED + ("start", "match_parts", "schedule", "stagger", "clearance"))
         op.keys = ",".join(key_names(s))
         if reason:
             col.label(text=reason, icon="INFO")

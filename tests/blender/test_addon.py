@@ -266,6 +266,39 @@ def collections_with_a_hierarchy():
 
 
 @test
+def collections_scheduled_collision_free():
+    """Two cubes whose paths cross: moving together they meet; --schedule collision-free
+    keys them so that they never do (their world boxes, at every frame)."""
+    scene = bpy.context.scene
+    s_col, k_col = bpy.data.collections.new("CrossS"), bpy.data.collections.new("CrossK")
+    scene.collection.children.link(s_col)
+    scene.collection.children.link(k_col)
+    cube = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)])
+    faces = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    east = make("East", cube + [-3, 0, 0], faces, collection=s_col)
+    north = make("North", cube + [0, -3, 0], faces, collection=s_col)
+    make("East.001", cube + [3, 0, 0], faces, collection=k_col)
+    make("North.001", cube + [0, 3, 0], faces, collection=k_col)
+
+    def least_gap():
+        gaps = []
+        for f in range(1, 42):
+            scene.frame_set(f)
+            a, b = world_vertices(east), world_vertices(north)
+            gaps.append(max((a.min(0) - b.max(0)).max(), (b.min(0) - a.max(0)).max()))
+        return min(gaps)
+
+    assert bpy.ops.posetween.tween_collections(start="CrossS", keys="CrossK", match_parts="NAME", frame_start=1,
+                                               frame_end=41, hide_keys=False) == {"FINISHED"}
+    assert least_gap() < 0
+    assert bpy.ops.posetween.tween_collections(start="CrossS", keys="CrossK", match_parts="NAME", frame_start=1,
+                                               frame_end=41, schedule="COLLISION_FREE") == {"FINISHED"}
+    assert least_gap() > 0
+    scene.frame_set(41)
+    assert np.abs(world_vertices(east) - (cube + [3, 0, 0])).max() < 1e-4
+
+
+@test
 def the_live_slider_agrees_with_the_keys():
     v, faces = body(30, 7)
     a = make("L", v, faces)
