@@ -503,8 +503,9 @@ void record_parts(const motion_plan& plan, const std::vector<std::vector<body_ti
     for (std::size_t s = 0; s < timings.size(); ++s) {
       const double f0 = double(plan.keys()[s].frame), df = double(plan.keys()[s + 1].frame) - f0;
       const body_timing& t = timings[s][sp.body];
-      sp.start.push_back(f0 + t.start * df);
-      sp.end.push_back(f0 + (t.start + t.length) * df);
+      const bool moves = t.freed && !t.still;  // else it stays in the segment's first key pose
+      sp.start.push_back(moves ? f0 + t.start * df : f0);
+      sp.end.push_back(moves ? f0 + (t.start + t.length) * df : f0);
       sp.lead_out = sp.lead_out || t.leads();
       sp.freed = sp.freed && t.freed;
       for (const std::size_t b : blockers[s][sp.body])

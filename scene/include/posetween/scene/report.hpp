@@ -41,7 +41,7 @@ struct fit_figures {
 struct schedule_part {
   std::string name;
   std::size_t body = 0;
-  std::vector<double> start, end;  ///< per segment, in frames (fractional)
+  std::vector<double> start, end;  ///< per segment, in frames (fractional); both the segment's first if it stays
   bool lead_out = false;           ///< took a lead-out (and its lead-in) in some segment
   bool freed = true;               ///< false: stayed in its start pose in some segment
   std::vector<std::string> blockers;  ///< the parts that kept it from moving
