@@ -13,6 +13,11 @@ from conftest import ROOT, run_cli
 sys.path.insert(0, os.path.join(ROOT, "tests", "cli"))
 import schedule_scenes as sc  # noqa: E402
 
+# Debian has no Windows FCL: the Windows build refuses stagger and collision-free
+# (test_windows_says_why); everything else here needs them.
+windows = sys.platform == "win32"
+needs_fcl = pytest.mark.skipif(windows, reason="the Windows build has no FCL (docs/schedule.md)")
+
 
 def gaps(frames, count=2, per=8):
     """The least separation of `count` boxes of `per` vertices, per frame."""
@@ -32,6 +37,7 @@ def crossing_poses():
     return start, end, faces
 
 
+@needs_fcl
 def test_plan_collision_free_keeps_boxes_apart():
     start, end, _ = crossing_poses()
     labels = np.repeat([0, 1], 8)
@@ -47,6 +53,7 @@ def test_plan_collision_free_keeps_boxes_apart():
     assert 4 / 3 < s["shot_ratio"][0] < 4 / 3 + 0.05
 
 
+@needs_fcl
 def test_from_scenes_and_tween_agree(tmp_path, tween_cli):
     start, end, faces = crossing_poses()
     scenes = [{"vertices": v, "face_sizes": np.full(len(faces), 3), "face_indices": faces.reshape(-1),
@@ -65,6 +72,7 @@ def test_from_scenes_and_tween_agree(tmp_path, tween_cli):
         assert (tmp_path / ("f%02d.obj" % k)).read_bytes() == (tmp_path / ("c%02d.obj" % k)).read_bytes()
 
 
+@needs_fcl
 def test_bad_schedule_is_a_usage_error(tmp_path):
     start, end, _ = crossing_poses()
     with pytest.raises(pt.UsageError, match="--schedule: 'sideways' is not together"):
@@ -75,3 +83,10 @@ def test_bad_schedule_is_a_usage_error(tmp_path):
     with pytest.raises(pt.Error, match="ring_a"):
         pt.tween(keys, str(tmp_path / "r%02d.obj"), frames=5, schedule="collision-free:strict")
     assert not list(tmp_path.glob("r*.obj"))
+
+
+@pytest.mark.skipif(not windows, reason="Windows only")
+def test_windows_says_why():
+    start, end, _ = crossing_poses()
+    with pytest.raises(pt.UsageError, match="no FCL"):
+        pt.Plan([start, end], frames=10, parts=np.repeat([0, 1], 8), schedule="collision-free")
