@@ -545,7 +545,8 @@ void report_not_freed(const motion_plan& plan, const schedule_spec& spec, schedu
                           plan.keys().front().path + "'s pose without touching " + (who.empty() ? "its neighbours" : who) +
                           ", even with a lead-out or after every other part";
     if (spec.strict) throw run_error(m + " (collision-free:strict)");
-    out.warnings.push_back(m + "; it stays in its start pose (--schedule collision-free:strict makes this an error)");
+    const std::string w = m + "; it stays in its start pose (--schedule collision-free:strict makes this an error)";
+    if (std::find(out.warnings.begin(), out.warnings.end(), w) == out.warnings.end()) out.warnings.push_back(w);
   }
 }
 
@@ -577,15 +578,12 @@ schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spe
       r.blockers.assign(sp.size(), {});
     } else {
       free_planner fp(sp, ranks, (all.lo + all.hi) * 0.5);
-      if (std::getenv("PT_DEBUG")) fprintf(stderr, "contacts: %zu queries %.3f s\n", shapes.queries(), std::chrono::duration<double>(clock::now() - t0).count());
       fp.run();
       r.movers = fp.movers();
       r.makespan = std::max(1.0, fp.makespan());
       r.blockers = fp.blockers();
     }
-    if (std::getenv("PT_DEBUG")) fprintf(stderr, "planned: %zu queries %.3f s\n", shapes.queries(), std::chrono::duration<double>(clock::now() - t0).count());
     check_segment(sp, r, s + 2 == plan.keys().size(), plan, rec);
-    if (std::getenv("PT_DEBUG")) fprintf(stderr, "checked: %zu queries %.3f s\n", shapes.queries(), std::chrono::duration<double>(clock::now() - t0).count());
     out.timings.push_back(in_fractions(r, sp));
     blockers.push_back(std::move(r.blockers));
   }
