@@ -177,7 +177,9 @@ class Plan:
 
     The same plan as animate's and tween_cli's: every part fitted at every key (Horn),
     parts that move together gathered into rigid bodies, one path per body. Arguments as
-    animate's; names: what messages call each pose (default poses[0], poses[1], ...)."""
+    animate's; names: what messages call each pose (default poses[0], poses[1], ...);
+    schedule, order, clearance: tween_cli's --schedule, --order, --clearance (fps: the
+    frame rate of stagger:Ds), when the parts move (docs/schedule.md)."""
 
     def __init__(self, poses: Sequence[ArrayLike], frames: int = 2, key_frames: Optional[Sequence[int]] = None,
                  interp: str = "linear", ease: str = "linear", turns: Optional[Sequence[int]] = None,
@@ -323,7 +325,8 @@ class Plan:
     @property
     def report(self) -> Dict[str, Any]:
         """The plan's figures: rms, max_error, tolerance, bbox_diagonal, rank, uniqueness,
-        bodies, frames, parts (name, vertices, body, rms, max_error), keys (frame, rms)."""
+        bodies, frames, parts (name, vertices, body, rms, max_error), keys (frame, rms), and
+        with a schedule other than together, schedule (what tween_cli --json reports)."""
         return dict(self._facts)
 
 
