@@ -177,9 +177,11 @@ std::vector<std::size_t> free_planner::blocking_order() {
 }
 
 /// Whether body a with timing t keeps clear of the bodies planned so far
-/// (as planned) and of those not freed (in their first key poses); the
-/// rest are planned later, against it. With `blockers`, every body it
-/// meets is listed (else the first stops the check).
+/// (as planned), of those not freed (in their first key poses) and, while
+/// conservative_, of those not planned yet (in their first key poses, over
+/// its window); otherwise those are planned later, against it. With
+/// `blockers`, every body it meets is listed (else the first stops the
+/// check).
 bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers) {
   const mover ma{&sp_.track_of(a), t};
   const box sa = sp_.sweep(ma);
@@ -588,6 +590,14 @@ schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spe
     blockers.push_back(std::move(r.blockers));
   }
   rec.least_bound = rec.contacts.empty() ? rec.clearance / 2 : 0;
+  if (spec.mode == schedule_mode::collision_free && !rec.contacts.empty()) {  // the final check disagrees with the plan
+    const schedule_pair& c = rec.contacts.front();
+    const std::string m = "--schedule " + name_of(spec) + ": the certified check of the schedule finds " +
+                          std::to_string(rec.contacts.size()) + " pairs in contact ('" + c.a + "' and '" + c.b +
+                          "' at frame " + fmt(c.frame) + "); this is a planner bug, please report it";
+    if (spec.strict) throw run_error(m);
+    out.warnings.push_back(m);
+  }
   record_parts(plan, out.timings, blockers, rec);
   report_not_freed(plan, spec, out);
   rec.distance_queries = shapes.queries();
