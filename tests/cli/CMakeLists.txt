@@ -22,4 +22,8 @@ endforeach()
 add_test(NAME cli.schedule
          COMMAND ${POSETWEEN_TEST_PYTHON} -W ignore::ResourceWarning -m unittest -v test_schedule
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(cli.schedule PROPERTIES LABELS cli ENVIRONMENT "TWEEN_CLI=$<TARGET_FILE:tween_cli>")
+# An unoptimised build (the sanitizers' Debug build) skips the 64 boxes, which
+# take minutes there (seconds in the optimised build, which runs them).
+set(_pt_quick $<IF:$<CONFIG:Debug>,1,0>)
+set_tests_properties(cli.schedule PROPERTIES LABELS cli
+                     ENVIRONMENT "TWEEN_CLI=$<TARGET_FILE:tween_cli>;SCHEDULE_QUICK=${_pt_quick}")

@@ -20,6 +20,7 @@ import meshfiles as mf  # noqa: E402
 import schedule_scenes as sc  # noqa: E402
 
 CLI = os.environ["TWEEN_CLI"]
+QUICK = os.environ.get("SCHEDULE_QUICK") == "1"  # an unoptimised (sanitizer) build: no 64 boxes
 
 
 def run(*args):
@@ -189,6 +190,7 @@ class certified(schedule_case):
         _, dense, _ = self.tween(keys, 121, "--schedule", "collision-free", out="dense")
         self.assertGreater(min(box_gaps(f, 2) for f in dense), 0)
 
+    @unittest.skipIf(QUICK, "minutes in an unoptimised build; the optimised build runs it")
     def test_64_boxes_grid_to_sphere(self):
         keys = self.scene(sc.grid_to_sphere, 64, 2.6)  # gaps of 1.6 between unit boxes
         _, together, _ = self.tween(keys, 41, out="together")
