@@ -171,3 +171,85 @@ TEST_CASE("slerp: t takes a plain literal for float quaternions", "[slerp]") {
   CHECK(std::abs(interpolate(rigidf::identity(), x, 0.5).rotation.angle() - 0.5f) <= 1e-6f);
   CHECK(std::abs(pow(x, 0.5).rotation.angle() - 0.5f) <= 1e-6f);
 }
+
+namespace {
+// Distance from `got` to `ref` in units of the double ulp at |ref|.
+double ulps(double got, long double ref) {
+  const double r = double(ref);
+  const double ulp = std::nextafter(std::abs(r), 2.0 * std::abs(r) + 1.0) - std::abs(r);
+  return double(std::abs((long double)got - ref)) / ulp;
+}
+}  // namespace
+
+TEST_CASE("slerp kernels: atan and sin against long double libm", "[slerp]") {
+  // The polynomials of detail/kernels.hpp over their whole ranges, including
+  // the ends and the smallest arguments.
+  double worst_atan = 0, worst_sin_low = 0, worst_sin = 0;
+  const double tan_pi_8 = 0.41421356237309503, pi_2 = 1.5707963267948966;
+  for (int i = 0; i <= 200000; ++i) {
+    const double f = i / 200000.0;
+    for (double x : {f * tan_pi_8, -f * tan_pi_8, f * 1e-9})
+      worst_atan = std::max(worst_atan, ulps(detail::kernel::atan_small(x), std::atan((long double)x)));
+    const double z = f * pi_2;
+    const double e = ulps(detail::kernel::sin_small(z), std::sin((long double)z));
+    (z <= pi_2 / 2 ? worst_sin_low : worst_sin) = std::max(z <= pi_2 / 2 ? worst_sin_low : worst_sin, e);
+    worst_sin_low = std::max(worst_sin_low, ulps(detail::kernel::sin_small(f * 1e-9), std::sin((long double)(f * 1e-9))));
+  }
+  INFO("atan " << worst_atan << " ulp, sin to pi/4 " << worst_sin_low << " ulp, sin to pi/2 " << worst_sin << " ulp");
+  CHECK(worst_atan <= 1.0);
+  CHECK(worst_sin_low <= 1.0);
+  CHECK(worst_sin <= 3.0);
+  CHECK(detail::kernel::atan_small(0.0) == 0.0);
+  CHECK(detail::kernel::sin_small(0.0) == 0.0);
+}
+
+TEMPLATE_TEST_CASE("slerp over arrays: the same as slerp one by one", "[slerp]", float, double) {
+  using T = TestType;
+  // Random pairs with t in [0, 1], the ends 0 and 1, extrapolation, equal
+  // and opposite quaternions, an odd count (the last one alone), in place.
+  const std::size_t n = 1001;
+  std::vector<quat<T>> a(n), b(n), out(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = to<T>(random_rotation());
+    b[i] = to<T>(random_rotation());
+    t[i] = T(uniform(0, 1));
+  }
+  t[1] = T(0), t[2] = T(1), t[5] = T(-0.5), t[6] = T(1.5), t[9] = T(1), t[10] = T(0);
+  b[3] = a[3], b[4] = -a[4], b[7] = -b[7];
+  slerp(a.data(), b.data(), t.data(), out.data(), n);
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const quat<T> one = slerp(a[i], b[i], t[i]);
+    for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double((&out[i].x)[c]) - double((&one.x)[c])));
+  }
+  INFO("worst component difference " << worst);
+  CHECK(worst <= tol<T>(4.5e-16, 1.2e-7));  // the same arithmetic; contraction may differ
+  CHECK(out[1] == a[1]);                      // exactly a at t = 0
+  CHECK((out[2] == b[2] || out[2] == -b[2]));  // exactly b's side at t = 1
+  CHECK(out[10] == a[10]);
+  // In place: out is a.
+  std::vector<quat<T>> in_place = a;
+  slerp(in_place.data(), b.data(), t.data(), in_place.data(), n);
+  CHECK(in_place == out);
+  slerp(a.data(), b.data(), t.data(), out.data(), 0);  // nothing to do
+}
+
+TEST_CASE("slerp: t spread over [0, 1] agrees with long double to rounding", "[slerp]") {
+  // The polynomial kernels against the formula in long double libm.
+  double worst = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const quatd a = random_rotation(), b = random_rotation();
+    const double t = uniform(0, 1);
+    const quatd q = slerp(a, b, t);
+    using L = long double;
+    const L sgn = (L(a.x) * b.x + L(a.y) * b.y + L(a.z) * b.z + L(a.w) * b.w) < 0 ? -1 : 1;
+    const L c = sgn * (L(a.x) * b.x + L(a.y) * b.y + L(a.z) * b.z + L(a.w) * b.w);
+    const L phi = std::acos(std::min(L(1), c)), sp = std::sin(phi);
+    const L wa = std::sin((1 - t) * phi) / sp, wb = sgn * std::sin(t * phi) / sp;
+    const L ref[4] = {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, double(std::abs((&q.x)[k] - ref[k])));
+  }
+  INFO("worst component error " << worst);
+  CHECK(worst <= 1e-15);
+}
