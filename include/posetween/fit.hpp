@@ -133,6 +133,10 @@ template <class W> struct moments {
 /// faster.
 constexpr std::size_t lanes = 4;
 constexpr std::size_t lanes_from = 32;
+/// From this many points, without weights, in double: pairs of doubles
+/// (accumulate_pairs). Below it, at 8 points, they were no faster than one
+/// set of sums (measured).
+constexpr std::size_t pairs_from = lanes_from;
 
 /// Calls one(i, l) for every point i < n, with l = i mod L its lane.
 template <std::size_t L, class F> void for_each_in_lanes(std::size_t n, F&& one) {
@@ -314,29 +318,6 @@ void residuals_pairs(const point_view<T>& from, const point_view<T>& to, const m
 
 }  // namespace detail
 
-/// The transform X (rigid, or similarity with fit_options::with_scale) that
-/// minimises sum_i w_i |X(from[i]) - to[i]|^2, with the points given in the
-/// same order.
-///
-/// Method: Horn's closed form (Horn 1987): one pass accumulates the
-/// centroids and the 3x3 cross-covariance in double (for float input too),
-/// about the first point so that coordinates far from the origin lose no
-/// digits; the covariance is normalised by both sets' RMS radii, so every
-/// tolerance is scale-free; the top eigenvector of Horn's symmetric 4x4
-/// matrix is the rotation. Always a proper rotation: mirrored input gets the
-/// best rotation, no reflection fix-up. The optional scale is Umeyama's
-/// (1991). A second pass recomputes rms and max_error from the points.
-///
-/// Degenerate input still gets the best fit: translation exact and, among
-/// the equally good rotations, the one nearest the identity: the identity
-/// for a single point or coincident points (or a target collapsed to one
-/// point), and for collinear points the smallest rotation that turns the
-/// source line onto the target line. Coplanar points and three points are
-/// not degenerate.
-///
-/// Returns: status too_few_points, size_mismatch or non_finite with the
-/// identity transform; otherwise ok or degenerate with the best fit.
-/// No allocation.
 namespace detail {
 
 /// For fit_rigid's overflow: the powers of two that bring the largest
@@ -367,9 +348,199 @@ bool overflow_shifts(const point_view<T>& from, const point_view<T>& to, const f
 
 }  // namespace detail
 
+/// The transform X (rigid, or similarity with fit_options::with_scale) that
+/// minimises sum_i w_i |X(from[i]) - to[i]|^2, with the points given in the
+/// same order.
+///
+/// Method: Horn's closed form (Horn 1987): one pass accumulates the
+/// centroids and the 3x3 cross-covariance in double (for float input too),
+/// about the first point so that coordinates far from the origin lose no
+/// digits; the covariance is normalised by both sets' RMS radii, so every
+/// tolerance is scale-free; the top eigenvector of Horn's symmetric 4x4
+/// matrix is the rotation. Always a proper rotation: mirrored input gets the
+/// best rotation, no reflection fix-up. The optional scale is Umeyama's
+/// (1991). A second pass recomputes rms and max_error from the points.
+///
+/// Degenerate input still gets the best fit: translation exact and, among
+/// the equally good rotations, the one nearest the identity: the identity
+/// for a single point or coincident points (or a target collapsed to one
+/// point), and for collinear points the smallest rotation that turns the
+/// source line onto the target line. Coplanar points and three points are
+/// not degenerate.
+///
+/// Returns: status too_few_points, size_mismatch or non_finite with the
+/// identity transform; otherwise ok or degenerate with the best fit.
+/// No allocation (except for moments that overflow: see fit_scaled).
 template <class T>
-fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
-                        const fit_options<T>& options = {}) {
+fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to, const fit_options<T>& options = {});
+
+namespace detail {
+
+/// Pass 1: the moments about (oa, ob), by the fastest summation for the
+/// input (pairs of doubles, lanes, or one set of sums for few points).
+template <class T, class W>
+moments<W> first_pass(const point_view<T>& from, const point_view<T>& to, const T* w, const vec3<W>& oa,
+                      const vec3<W>& ob) {
+  const bool many = from.count >= lanes_from;
+#ifdef POSETWEEN_PAIRS
+  if constexpr (std::is_same<W, double>::value)
+    if (!w && from.count >= pairs_from) return accumulate_pairs(from, to, oa, ob);
+#endif
+  return w ? (many ? accumulate<W, true, lanes>(from, to, w, oa, ob) : accumulate<W, true, 1>(from, to, w, oa, ob))
+           : (many ? accumulate<W, false, lanes>(from, to, w, oa, ob) : accumulate<W, false, 1>(from, to, w, oa, ob));
+}
+
+/// True if a moment (or an origin) is not finite, or a weight bad.
+template <class W> bool overflowed(const moments<W>& mo, const vec3<W>& oa, const vec3<W>& ob) {
+  W check = mo.sw + mo.bb;
+  for (int k = 0; k < 3; ++k) check += mo.sa[k] + mo.sb[k];
+  for (int k = 0; k < 6; ++k) check += mo.aa[k];
+  for (int k = 0; k < 9; ++k) check += mo.ab[k];
+  return mo.bad_weight || !std::isfinite(check) || !finite(oa) || !finite(ob);
+}
+
+/// fit_rigid of finite points so large (beyond 1e154 in double) or weights
+/// so heavy that their moments overflow: the fit of the points scaled by a
+/// power of two, which is exact, scaled back; non_finite when the input is
+/// not finite or the answer is beyond T.
+template <class T>
+fit_result<T> fit_scaled(const point_view<T>& from, const point_view<T>& to, const fit_options<T>& options,
+                         bool bad_weight) {
+  fit_result<T> out;
+  out.status = fit_status::non_finite;
+  int shift = 0, weight_shift = 0;
+  if (bad_weight || !overflow_shifts(from, to, options, shift, weight_shift)) return out;
+  const std::size_t n = from.count;
+  std::vector<vec3<T>> a(n), b(n);
+  std::vector<T> wt;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      a[i][c] = std::ldexp(from[i][c], -shift);
+      b[i][c] = std::ldexp(to[i][c], -shift);
+    }
+  fit_options<T> scaled = options;
+  if (options.weights) {
+    for (std::size_t i = 0; i < n; ++i) wt.push_back(std::ldexp(options.weights[i], -weight_shift));
+    scaled.weights = wt.data();
+  }
+  fit_result<T> r = fit_rigid(view(a), view(b), scaled);
+  for (int c = 0; c < 3; ++c) r.transform.translation[c] = std::ldexp(r.transform.translation[c], shift);
+  r.rms = std::ldexp(r.rms, shift);
+  r.max_error = std::ldexp(r.max_error, shift);
+  // Points near the largest double can need a translation past it (the
+  // fuzzer's 1.8e308 corners): an answer T cannot hold.
+  return finite(r.transform.translation) ? r : out;
+}
+
+/// The centred moments: centroids, the source covariance caa, the
+/// cross-covariance cab = sum w (a - ma)(b - mb)^T / sw, and the RMS radii.
+template <class W> struct centred_moments {
+  vec3<W> ca, cb;  // the centroids
+  std::array<std::array<W, 3>, 3> caa{};
+  cross_covariance<W> cab{};
+  W ra2 = 0, rb2 = 0, ra = 0, rb = 0;
+};
+
+template <class W> centred_moments<W> centre(const moments<W>& mo, const vec3<W>& oa, const vec3<W>& ob) {
+  centred_moments<W> c;
+  const W sw = mo.sw;
+  const vec3<W> ma(mo.sa[0] / sw, mo.sa[1] / sw, mo.sa[2] / sw);
+  const vec3<W> mb(mo.sb[0] / sw, mo.sb[1] / sw, mo.sb[2] / sw);
+  auto& caa = c.caa;
+  caa[0][0] = mo.aa[0] / sw - ma.x * ma.x;
+  caa[0][1] = caa[1][0] = mo.aa[1] / sw - ma.x * ma.y;
+  caa[0][2] = caa[2][0] = mo.aa[2] / sw - ma.x * ma.z;
+  caa[1][1] = mo.aa[3] / sw - ma.y * ma.y;
+  caa[1][2] = caa[2][1] = mo.aa[4] / sw - ma.y * ma.z;
+  caa[2][2] = mo.aa[5] / sw - ma.z * ma.z;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      c.cab[i][j] = mo.ab[3 * i + j] / sw - ma[glm::length_t(i)] * mb[glm::length_t(j)];
+  c.ra2 = std::max(W(0), caa[0][0] + caa[1][1] + caa[2][2]);
+  c.rb2 = std::max(W(0), mo.bb / sw - dot(mb, mb));
+  c.ra = std::sqrt(c.ra2), c.rb = std::sqrt(c.rb2);
+  c.ca = oa + ma, c.cb = ob + mb;
+  return c;
+}
+
+/// The dimension the centred source spans, at the resolution of the input
+/// (stored in T) and of W; for rank 1, `line` is its direction.
+/// With mu1 >= mu2 >= mu3 the eigenvalues of caa, e2 = sum of its 2x2
+/// principal minors and e3 = det: mu2 lies in [e2 / 3 tr, 3 e2 / tr] and
+/// mu3 in [e3 / e2, 3 e3 / e2], which decides most inputs without an eigen
+/// decomposition; the rest (flat, thin or collinear sets) get one.
+template <class T, class W> int source_rank(const centred_moments<W>& c, std::array<W, 3>& line) {
+  const W resolution = input_resolution<T>(norm(c.ca) + c.ra);
+  if (!(c.ra > resolution)) return 0;
+  const auto& caa = c.caa;
+  const W floor = std::max(rank_tolerance<W>() * c.ra, resolution);
+  const W f2 = floor * floor;
+  const W e2 = caa[0][0] * caa[1][1] - caa[0][1] * caa[0][1] + caa[0][0] * caa[2][2] - caa[0][2] * caa[0][2] +
+               caa[1][1] * caa[2][2] - caa[1][2] * caa[1][2];
+  const W e3 = caa[0][0] * (caa[1][1] * caa[2][2] - caa[1][2] * caa[1][2]) -
+               caa[0][1] * (caa[0][1] * caa[2][2] - caa[1][2] * caa[0][2]) +
+               caa[0][2] * (caa[0][1] * caa[1][2] - caa[1][1] * caa[0][2]);
+  if (e2 > W(12) * f2 * c.ra2 && e3 > W(4) * f2 * e2) return 3;
+  if (e2 > W(12) * f2 * c.ra2 && W(12) * e3 < f2 * e2) return 2;  // mu2 > 4 floor^2, mu3 < floor^2 / 4
+  const auto e = sym_eigen<W, 3>(caa);
+  line = e.vectors[0];
+  int rank = 0;
+  for (std::size_t k = 0; k < 3; ++k) rank += std::sqrt(std::max(W(0), e.values[k])) > floor ? 1 : 0;
+  return std::max(rank, 1);
+}
+
+/// The rotation (w, x, y, z) and its uniqueness: Horn's top eigenvector for
+/// rank >= 2; for collinear points the smallest rotation that turns the
+/// source line onto the target direction d = sum w (a.u) b; else the
+/// identity. w >= 0.
+template <class W>
+std::array<W, 4> best_rotation(const centred_moments<W>& c, int rank, bool target_collapsed,
+                               const std::array<W, 3>& line, W& uniqueness) {
+  std::array<W, 4> q{W(1), W(0), W(0), W(0)};
+  uniqueness = 0;
+  if (rank >= 2 && !target_collapsed) {
+    cross_covariance<W> s = c.cab;
+    const W k = W(1) / (c.ra * c.rb);
+    for (auto& row : s)
+      for (auto& v : row) v *= k;
+    // Normalised, the largest eigenvalue is at most 1 (Cauchy-Schwarz).
+    const auto e = horn_top(s, W(1));
+    q = e.q;
+    uniqueness = e.lambda1 > W(0) ? (e.lambda1 - e.lambda2) / e.lambda1 : W(0);
+  } else if (rank == 1 && !target_collapsed) {
+    const auto& cab = c.cab;
+    const vec3<W> u(line[0], line[1], line[2]);
+    const vec3<W> d(u.x * cab[0][0] + u.y * cab[1][0] + u.z * cab[2][0],
+                    u.x * cab[0][1] + u.y * cab[1][1] + u.z * cab[2][1],
+                    u.x * cab[0][2] + u.y * cab[1][2] + u.z * cab[2][2]);
+    if (norm(d) > rank_tolerance<W>() * c.ra * c.rb) {
+      const quat<W> r = quat<W>::from_to(u, d);
+      q = {r.w, r.x, r.y, r.z};
+    }
+  }
+  if (q[0] < W(0))
+    for (auto& v : q) v = -v;
+  return q;
+}
+
+/// Pass 2: the sum of w |sR (a - ca) - (b - cb)|^2 and the largest squared
+/// distance.
+template <class T, class W>
+void second_pass(const point_view<T>& from, const point_view<T>& to, const T* w, const mat3<W>& sr,
+                 const vec3<W>& ca, const vec3<W>& cb, W& se, W& emax) {
+#ifdef POSETWEEN_PAIRS
+  if constexpr (std::is_same<W, double>::value)
+    if (!w) return residuals_pairs(from, to, sr, ca, cb, se, emax);
+#endif
+  if (w) residuals<W, true, lanes>(from, to, w, sr, ca, cb, se, emax);
+  else residuals<W, false, lanes>(from, to, w, sr, ca, cb, se, emax);
+}
+
+}  // namespace detail
+
+/// fit_rigid: the steps above, in order.
+template <class T>
+fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to, const fit_options<T>& options) {
   static_assert(std::is_floating_point<T>::value, "fit_rigid needs a floating-point scalar");
   using W = detail::wide<T>;
   fit_result<T> out;
@@ -384,133 +555,17 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   // coordinates far from the origin; Welford updates would cost a division
   // per point).
   const vec3<W> oa = detail::cast<W>(from[0]), ob = detail::cast<W>(to[0]);
-  const bool many = n >= detail::lanes_from;
   const T* w = options.weights;
-  const detail::moments<W> mo = [&] {
-#ifdef POSETWEEN_PAIRS
-    if constexpr (std::is_same<W, double>::value)
-      if (!w && many) return detail::accumulate_pairs(from, to, oa, ob);
-#endif
-    return w ? (many ? detail::accumulate<W, true, detail::lanes>(from, to, w, oa, ob)
-                     : detail::accumulate<W, true, 1>(from, to, w, oa, ob))
-             : (many ? detail::accumulate<W, false, detail::lanes>(from, to, w, oa, ob)
-                     : detail::accumulate<W, false, 1>(from, to, w, oa, ob));
-  }();
-  W check = mo.sw + mo.bb;
-  for (int k = 0; k < 3; ++k) check += mo.sa[k] + mo.sb[k];
-  for (int k = 0; k < 6; ++k) check += mo.aa[k];
-  for (int k = 0; k < 9; ++k) check += mo.ab[k];
-  if (mo.bad_weight || !std::isfinite(check) || !detail::finite(oa) || !detail::finite(ob)) {
-    // Finite coordinates so large (beyond 1e154 in double) or weights so
-    // heavy that their moments overflow: fit them scaled by a power of two,
-    // which is exact, and scale the answer back.
-    int shift = 0, weight_shift = 0;
-    if (!mo.bad_weight && detail::overflow_shifts(from, to, options, shift, weight_shift)) {
-      std::vector<vec3<T>> a(n), b(n);
-      std::vector<T> wt;
-      for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) {
-          a[i][c] = std::ldexp(from[i][c], -shift);
-          b[i][c] = std::ldexp(to[i][c], -shift);
-        }
-      fit_options<T> scaled = options;
-      if (options.weights) {
-        for (std::size_t i = 0; i < n; ++i) wt.push_back(std::ldexp(options.weights[i], -weight_shift));
-        scaled.weights = wt.data();
-      }
-      fit_result<T> r = fit_rigid(view(a), view(b), scaled);
-      for (int c = 0; c < 3; ++c) r.transform.translation[c] = std::ldexp(r.transform.translation[c], shift);
-      r.rms = std::ldexp(r.rms, shift);
-      r.max_error = std::ldexp(r.max_error, shift);
-      // Points near the largest double can need a translation past it (the
-      // fuzzer's 1.8e308 corners): an answer T cannot hold.
-      if (!detail::finite(r.transform.translation)) {
-        out.status = fit_status::non_finite;
-        return out;
-      }
-      return r;
-    }
-    out.status = fit_status::non_finite;
-    return out;
-  }
-  const W sw = mo.sw;
-  if (!(sw > W(0))) return out;  // too_few_points: all weights zero
+  const detail::moments<W> mo = detail::first_pass(from, to, w, oa, ob);
+  if (detail::overflowed(mo, oa, ob)) return detail::fit_scaled(from, to, options, mo.bad_weight);
+  if (!(mo.sw > W(0))) return out;  // too_few_points: all weights zero
 
-  // Centred moments: C = sum w (a - ma)(b - mb)^T / sw.
-  const vec3<W> ma(mo.sa[0] / sw, mo.sa[1] / sw, mo.sa[2] / sw);
-  const vec3<W> mb(mo.sb[0] / sw, mo.sb[1] / sw, mo.sb[2] / sw);
-  std::array<std::array<W, 3>, 3> caa{};
-  caa[0][0] = mo.aa[0] / sw - ma.x * ma.x;
-  caa[0][1] = caa[1][0] = mo.aa[1] / sw - ma.x * ma.y;
-  caa[0][2] = caa[2][0] = mo.aa[2] / sw - ma.x * ma.z;
-  caa[1][1] = mo.aa[3] / sw - ma.y * ma.y;
-  caa[1][2] = caa[2][1] = mo.aa[4] / sw - ma.y * ma.z;
-  caa[2][2] = mo.aa[5] / sw - ma.z * ma.z;
-  detail::cross_covariance<W> cab{};
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      cab[i][j] = mo.ab[3 * i + j] / sw - ma[glm::length_t(i)] * mb[glm::length_t(j)];
-  const W ra2 = std::max(W(0), caa[0][0] + caa[1][1] + caa[2][2]);
-  const W rb2 = std::max(W(0), mo.bb / sw - detail::dot(mb, mb));
-  const W ra = std::sqrt(ra2), rb = std::sqrt(rb2);
-  const vec3<W> ca = oa + ma, cb = ob + mb;  // the centroids
-
-  // Rank of the source spread, at the resolution of the input and of W.
-  // With mu1 >= mu2 >= mu3 the eigenvalues of caa, e2 = sum of its 2x2
-  // principal minors and e3 = det: mu2 lies in [e2 / 3 tr, 3 e2 / tr] and
-  // mu3 in [e3 / e2, 3 e3 / e2], which decides most inputs without an
-  // eigen decomposition; the rest (flat, thin or collinear sets) get one.
-  const W resolution = detail::input_resolution<T>(detail::norm(ca) + ra);
-  int rank = 0;
+  const detail::centred_moments<W> c = detail::centre(mo, oa, ob);
   std::array<W, 3> line{W(1), W(0), W(0)};
-  if (ra > resolution) {
-    const W floor = std::max(detail::rank_tolerance<W>() * ra, resolution);
-    const W f2 = floor * floor;
-    const W e2 = caa[0][0] * caa[1][1] - caa[0][1] * caa[0][1] + caa[0][0] * caa[2][2] -
-                 caa[0][2] * caa[0][2] + caa[1][1] * caa[2][2] - caa[1][2] * caa[1][2];
-    const W e3 = caa[0][0] * (caa[1][1] * caa[2][2] - caa[1][2] * caa[1][2]) -
-                 caa[0][1] * (caa[0][1] * caa[2][2] - caa[1][2] * caa[0][2]) +
-                 caa[0][2] * (caa[0][1] * caa[1][2] - caa[1][1] * caa[0][2]);
-    if (e2 > W(12) * f2 * ra2 && e3 > W(4) * f2 * e2) {
-      rank = 3;
-    } else if (e2 > W(12) * f2 * ra2 && W(12) * e3 < f2 * e2) {
-      rank = 2;  // mu2 > 4 floor^2 and mu3 < floor^2 / 4: flat, and surely so
-    } else {
-      const auto e = detail::sym_eigen<W, 3>(caa);
-      line = e.vectors[0];
-      for (std::size_t k = 0; k < 3; ++k) rank += std::sqrt(std::max(W(0), e.values[k])) > floor ? 1 : 0;
-      rank = std::max(rank, 1);
-    }
-  }
-  const W target_resolution = detail::input_resolution<T>(detail::norm(cb) + rb);
-  const bool target_collapsed = !(rb > target_resolution);
-
-  // Rotation (w, x, y, z).
-  std::array<W, 4> q{W(1), W(0), W(0), W(0)};
+  const int rank = detail::source_rank<T>(c, line);
+  const bool target_collapsed = !(c.rb > detail::input_resolution<T>(detail::norm(c.cb) + c.rb));
   W uniqueness = 0;
-  if (rank >= 2 && !target_collapsed) {
-    detail::cross_covariance<W> s = cab;
-    const W k = W(1) / (ra * rb);
-    for (auto& row : s)
-      for (auto& v : row) v *= k;
-    // Normalised, the largest eigenvalue is at most 1 (Cauchy-Schwarz).
-    const auto e = detail::horn_top(s, W(1));
-    q = e.q;
-    uniqueness = e.lambda1 > W(0) ? (e.lambda1 - e.lambda2) / e.lambda1 : W(0);
-  } else if (rank == 1 && !target_collapsed) {
-    // Collinear: turn the source line u onto the target direction
-    // d = sum w (a.u) b, by the smallest rotation.
-    const vec3<W> u(line[0], line[1], line[2]);
-    const vec3<W> d(u.x * cab[0][0] + u.y * cab[1][0] + u.z * cab[2][0],
-                    u.x * cab[0][1] + u.y * cab[1][1] + u.z * cab[2][1],
-                    u.x * cab[0][2] + u.y * cab[1][2] + u.z * cab[2][2]);
-    if (detail::norm(d) > detail::rank_tolerance<W>() * ra * rb) {
-      const quat<W> r = quat<W>::from_to(u, d);
-      q = {r.w, r.x, r.y, r.z};
-    }
-  }
-  if (q[0] < W(0))
-    for (auto& c : q) c = -c;
+  const std::array<W, 4> q = detail::best_rotation(c, rank, target_collapsed, line, uniqueness);
   const quat<W> rw = quat<W>{q[1], q[2], q[3], q[0]}.normalized();
   const mat3<W> r = rw.matrix();
 
@@ -518,39 +573,25 @@ fit_result<T> fit_rigid(const point_view<T>& from, const point_view<T>& to,
   // 1991, eq. 42) is alignment / ra^2.
   W alignment = 0;
   for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) alignment += r[glm::length_t(i)][glm::length_t(j)] * cab[i][j];
+    for (std::size_t j = 0; j < 3; ++j) alignment += r[glm::length_t(i)][glm::length_t(j)] * c.cab[i][j];
   // A source of no spread at its precision (rank 0) has no scale to fit:
   // 1 (the fuzzer found weights 1e308 apart whose ratio overflowed).
-  const W s = options.with_scale && rank > 0 && ra > W(0) ? alignment / ra2 : W(1);
-  const vec3<W> t = cb - r * ca * s;
+  const W s = options.with_scale && rank > 0 && c.ra > W(0) ? alignment / c.ra2 : W(1);
+  const vec3<W> t = c.cb - r * c.ca * s;
 
   out.status = (rank >= 2 && !target_collapsed) ? fit_status::ok : fit_status::degenerate;
   out.rank = rank;
   out.uniqueness = T(uniqueness);
   out.scale = T(s);
   out.transform = {quat<T>{T(rw.x), T(rw.y), T(rw.z), T(rw.w)}, detail::cast<T>(t)};
-
-  if (options.residuals) {
-    // Pass 2: residuals about the centroids, s R (a - ca) - (b - cb).
-    const mat3<W> sr = r * s;
+  if (options.residuals) {  // pass 2: residuals about the centroids, s R (a - ca) - (b - cb)
     W se = 0, emax = 0;
-    bool done = false;
-#ifdef POSETWEEN_PAIRS
-    if constexpr (std::is_same<W, double>::value)
-      if (!w) {
-        detail::residuals_pairs(from, to, sr, ca, cb, se, emax);
-        done = true;
-      }
-#endif
-    if (!done && w)
-      detail::residuals<W, true, detail::lanes>(from, to, w, sr, ca, cb, se, emax);
-    else if (!done)
-      detail::residuals<W, false, detail::lanes>(from, to, w, sr, ca, cb, se, emax);
-    out.rms = T(std::sqrt(se / sw));
+    detail::second_pass(from, to, w, r * s, c.ca, c.cb, se, emax);
+    out.rms = T(std::sqrt(se / mo.sw));
     out.max_error = T(std::sqrt(emax));
   } else {
     // |sR a - b|^2 summed = s^2 ra^2 + rb^2 - 2 s trace(R^T C_ba), per weight.
-    out.rms = T(std::sqrt(std::max(W(0), s * s * ra2 + rb2 - W(2) * s * alignment)));
+    out.rms = T(std::sqrt(std::max(W(0), s * s * c.ra2 + c.rb2 - W(2) * s * alignment)));
   }
   return out;
 }
