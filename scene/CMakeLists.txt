@@ -47,7 +47,7 @@ add_library(posetween_scene STATIC
   src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
   src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp src/read/gltf_draco.cpp
   src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp
-  src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/plan.cpp
+  src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/part_groups.cpp src/plan/plan.cpp
   src/plan/contact.cpp src/plan/schedule.cpp src/plan/schedule_check.cpp
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
   src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp src/write/encode_html.cpp

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "plan/motion_plan.hpp"
+#include "plan/part_groups.hpp"
 
 using namespace posetween::scene;
 using posetween::quatd;
@@ -218,4 +219,109 @@ TEST_CASE("motion_plan: parts move on their own; parts that move together form o
   // Each body is rigid at every frame.
   const rigidd x = plan.pose(plan.body_of(2), 5);
   for (const std::uint32_t v : parts[2].vertices) CHECK(posetween::detail::norm(pos[v] - x.apply(m.positions[v])) < 1e-12);
+}
+
+namespace {
+
+/// The grouping rule tried naively, each part against every body so far in
+/// order: what group_by_motion's grid must reproduce exactly.
+std::vector<std::size_t> group_naively(const std::vector<std::vector<std::vector<vec3d>>>& at,
+                                       const std::vector<std::vector<posetween::fit_result<double>>>& fits, double tol) {
+  const auto carries = [&](std::size_t r, std::size_t p) {
+    for (std::size_t j = 1; j < at.size(); ++j)
+      if (!(rms_under(fits[r][j].transform, at[0][p], at[j][p]) <= tol) ||
+          posetween::detail::norm(fits[r][j].transform.apply(centroid(at[0][p])) - centroid(at[j][p])) > tol)
+        return false;
+    return true;
+  };
+  std::vector<std::size_t> body_of(fits.size()), first;
+  for (std::size_t p = 0; p < fits.size(); ++p) {
+    std::size_t b = 0;
+    for (; b < first.size(); ++b) {
+      bool determined = true;
+      for (std::size_t j = 1; j < at.size(); ++j) determined &= fits[p][j].status == posetween::fit_status::ok;
+      if (carries(first[b], p) && (!determined || carries(p, first[b]))) break;
+    }
+    if (b == first.size()) first.push_back(p);
+    body_of[p] = b;
+  }
+  return body_of;
+}
+
+}  // namespace
+
+TEST_CASE("group_by_motion: the grid finds what trying every body finds", "[stages][plan]") {
+  // 900 parts in 60 bodies, far from the origin, of sizes 0.01 to 3: most
+  // move exactly with their body; some off it by 0.5, 0.9, 1.1 or 3 times
+  // the tolerance (rms), turned about a point far away (the lever the grid's
+  // bound must allow for); and collinear, flat and one-vertex parts (no
+  // bound: tried against every body). Two and three keys.
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const std::size_t keys : {2u, 3u}) {
+    const double tol = 1e-3;
+    std::vector<std::vector<rigidd>> motion(60);
+    for (auto& m : motion)
+      for (std::size_t j = 0; j < keys; ++j)
+        m.push_back(j == 0 ? rigidd::identity()
+                           : rigidd{quatd::from_axis_angle({u(g), u(g), u(g) + 2}, 2 * u(g)), {40 * u(g), 40 * u(g), 40 * u(g)}});
+    std::vector<std::vector<std::vector<vec3d>>> at(keys);
+    std::vector<std::vector<posetween::fit_result<double>>> fits;
+    std::size_t off = 0, odd = 0;
+    vec3d tiny_at(0);
+    std::size_t tiny = 0;
+    for (std::size_t p = 0; p < 900; ++p) {
+      const std::size_t b = std::size_t(g() % 60);
+      const double scale = std::pow(10.0, 1.5 * u(g) - 0.5);
+      const vec3d where = vec3d(1e5, -2e5, 3e4) + 60.0 * vec3d(u(g), u(g), u(g));
+      // 0: collinear, 1: flat, 2: one vertex, 3-6: off its body, 7: smaller
+      // than the tolerance, turned at random, beside the last such part (the
+      // two agree whatever their turns: where the grid's bound is nearest).
+      const int kind = int(g() % 20);
+      if (kind == 7 && tiny++ % 2 == 0) tiny_at = where;
+      std::vector<vec3d> shape;
+      for (int i = 0; i < (kind == 2 ? 1 : 12); ++i) {
+        const double s = u(g);
+        shape.push_back(kind == 7 ? tiny_at + 0.25 * tol * vec3d(u(g), u(g), u(g))
+                                  : where + scale * (kind == 0 ? vec3d(s, 2 * s, -s) : vec3d(u(g), u(g), kind == 1 ? 0 : u(g))));
+      }
+      odd += kind < 3;
+      at[0].push_back(shape);
+      fits.emplace_back();
+      for (std::size_t j = 1; j < keys; ++j) {
+        rigidd x = motion[b][j];
+        if (kind >= 3 && kind <= 6) {
+          // An extra turn about the part's own centre, its axis across the
+          // line to the scene's centre (where the grid's bound is
+          // tightest), sized so that the rms over the shape is the factor
+          // times the tolerance.
+          const double factor = kind == 3 ? 0.5 : kind == 4 ? 0.9 : kind == 5 ? 1.1 : 3.0;
+          const vec3d pivot = centroid(shape);
+          const vec3d axis = posetween::detail::cross(vec3d(1e5, -2e5, 3e4) - pivot, vec3d(u(g), u(g), u(g)));
+          double r2 = 0;
+          for (const vec3d& v : shape) {
+            const vec3d d = v - pivot, a = glm::normalize(axis);
+            const vec3d perp = d - a * posetween::detail::dot(d, a);
+            r2 += posetween::detail::dot(perp, perp) / double(shape.size());
+          }
+          x = x * rigidd::about(quatd::from_axis_angle(axis, factor * tol / std::sqrt(r2)), pivot);
+          off += j == 1;
+        }
+        if (kind == 7) x = x * rigidd::about(quatd::from_axis_angle({u(g), u(g), u(g)}, 1.5 * u(g)), centroid(shape));
+        std::vector<vec3d> moved_shape;
+        for (const vec3d& v : shape) moved_shape.push_back(x.apply(v));
+        at[j].push_back(moved_shape);
+      }
+      fits.back().resize(keys);
+      fits.back()[0].status = posetween::fit_status::ok;
+      for (std::size_t j = 1; j < keys; ++j) fits.back()[j] = posetween::fit_rigid(at[0][p], at[j][p]);
+    }
+    const std::vector<std::size_t> grid = group_by_motion(at, fits, tol), naive = group_naively(at, fits, tol);
+    std::size_t bodies = 0;
+    for (const std::size_t b : grid) bodies = std::max(bodies, b + 1);
+    INFO(keys << " keys: " << bodies << " bodies, " << off << " parts off their body, " << odd << " without a bound");
+    CHECK(grid == naive);
+    CHECK(bodies > 60);   // the parts 1.1 and 3 times off are bodies of their own
+    CHECK(bodies < 400);  // and the rest joined
+  }
 }

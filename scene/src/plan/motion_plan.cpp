@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/console.hpp"
+#include "plan/part_groups.hpp"
 #include "plan/schedule.hpp"
 
 namespace posetween::scene {
@@ -31,22 +32,6 @@ class gather {
   std::vector<vec3d> copy_;
   bool copied_ = false;
 };
-
-vec3d centroid(const std::vector<vec3d>& p) {
-  vec3d sum(0);
-  for (const auto& v : p) sum += v;
-  return sum / double(p.size());
-}
-
-/// The rms distance between x(a) and b.
-double rms_under(const rigidd& x, const std::vector<vec3d>& a, const std::vector<vec3d>& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const vec3d d = x.apply(a[i]) - b[i];
-    s += posetween::detail::dot(d, d);
-  }
-  return a.empty() ? 0 : std::sqrt(s / double(a.size()));
-}
 
 /// The warnings a fit that succeeded may still deserve.
 void warn_about(const posetween::fit_result<double>& fit, const std::string& prefix, std::vector<std::string>& warnings) {
@@ -124,100 +109,14 @@ void motion_plan::group_parts() {
     bodies_[0].name = parts_[0].name;
     return;
   }
-  // Every part's vertices at every key (0: START), and their centroids.
+  // Every part's vertices at every key (0: START).
   std::vector<std::vector<std::vector<vec3d>>> at(keys_.size(), std::vector<std::vector<vec3d>>(parts_.size()));
-  std::vector<std::vector<vec3d>> mean(keys_.size(), std::vector<vec3d>(parts_.size()));
   for (std::size_t j = 0; j < keys_.size(); ++j)
-    for (std::size_t p = 0; p < parts_.size(); ++p) {
-      at[j][p] = gather(key_positions(j), parts_[p].vertices);
-      mean[j][p] = centroid(at[j][p]);
-    }
-  // Does r's motion carry p through every key within the tolerance? The
-  // centroid alone decides most pairs: the rms is at least the distance
-  // between the mean of the moved points and the mean of their targets.
-  auto carries = [&](std::size_t r, std::size_t p) {
-    for (std::size_t j = 1; j < keys_.size(); ++j) {
-      const rigidd& x = part_fits_[r][j].transform;
-      if (posetween::detail::norm(x.apply(mean[0][p]) - mean[j][p]) > tolerance_) return false;
-    }
-    for (std::size_t j = 1; j < keys_.size(); ++j)
-      if (rms_under(part_fits_[r][j].transform, at[0][p], at[j][p]) > tolerance_) return false;
-    return true;
-  };
-  // Part p joins the body of part r when r's motion carries p and (unless
-  // p's own rotation is undetermined) p's motion carries r.
-  auto agree = [&](std::size_t p, std::size_t r) {
-    if (!carries(r, p)) return false;
-    bool determined = true;
-    for (std::size_t j = 1; j < keys_.size(); ++j)
-      determined = determined && part_fits_[p][j].status == posetween::fit_status::ok;
-    return !determined || carries(p, r);
-  };
-  // Each part is tried against every body so far, in order: a scene of
-  // thousands of separate parts asks for millions of pairs (16,384 boxes:
-  // 134 million). So a condition that agree() implies comes first: at every
-  // key, the body's motion (its representative's, as a matrix, one array
-  // per entry) carries p's centroid to within the tolerance plus far more
-  // than the rounding that separates it from carries()'s quaternion; key 1
-  // over 64 bodies at a time in a loop the compiler vectorises, the other
-  // keys for the bodies that pass it. agree() decides the bodies that pass.
-  std::vector<std::size_t> representative;
-  std::vector<std::array<std::vector<double>, 12>> motion(keys_.size());  // per key from 1: rows of R, then t
-  double shift = 0;  // the largest |t| of a representative's motion
-  auto size = [](const vec3d& x) { return std::abs(x.x) + std::abs(x.y) + std::abs(x.z); };
-  auto reach = [&](std::size_t p, std::size_t j) {
-    const double room = tolerance_ + 1e-12 * (size(mean[0][p]) + size(mean[j][p]) + shift);
-    return room * room;
-  };
-  auto rows = [&](std::size_t j, std::size_t b, const double** m) {
-    for (std::size_t k = 0; k < 12; ++k) m[k] = motion[j][k].data() + b;
-  };
-  auto gap = [](const double* const* m, std::size_t r, const vec3d& a, const vec3d& want) {  // squared
-    const double x = m[0][r] * a.x + m[1][r] * a.y + m[2][r] * a.z + m[9][r] - want.x;
-    const double y = m[3][r] * a.x + m[4][r] * a.y + m[5][r] * a.z + m[10][r] - want.y;
-    const double z = m[6][r] * a.x + m[7][r] * a.y + m[8][r] * a.z + m[11][r] - want.z;
-    return x * x + y * y + z * z;
-  };
-  constexpr std::size_t block = 64;
-  std::array<char, block> close{};
-  auto next = [&](std::size_t p, std::size_t b) {  // the first body from b that may agree
-    if (keys_.size() < 2) return std::min(b, representative.size());
-    const vec3d& a = mean[0][p];
-    const double first = reach(p, 1);
-    for (; b < representative.size(); b += block) {
-      const std::size_t e = std::min(block, representative.size() - b);
-      const double* m[12];
-      rows(1, b, m);
-      for (std::size_t r = 0; r < e; ++r) close[r] = !(gap(m, r, a, mean[1][p]) > first);  // NaN stays: agree() decides it
-      for (std::size_t r = 0; r < e; ++r) {
-        bool all = close[r] != 0;
-        for (std::size_t j = 2; j < keys_.size() && all; ++j) {
-          const double* mj[12];
-          rows(j, b, mj);
-          all = !(gap(mj, r, a, mean[j][p]) > reach(p, j));
-        }
-        if (all) return b + r;
-      }
-    }
-    return representative.size();
-  };
+    for (std::size_t p = 0; p < parts_.size(); ++p) at[j][p] = gather(key_positions(j), parts_[p].vertices);
+  body_of_ = group_by_motion(at, part_fits_, tolerance_);
   for (std::size_t p = 0; p < parts_.size(); ++p) {
-    std::size_t b = next(p, 0);
-    while (b < representative.size() && !agree(p, representative[b])) b = next(p, b + 1);
-    if (b == representative.size()) {
-      representative.push_back(p);
-      bodies_.emplace_back();
-      for (std::size_t j = 1; j < keys_.size(); ++j) {
-        const rigidd& x = part_fits_[p][j].transform;
-        const posetween::mat3<double> r = x.rotation.matrix();
-        for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) motion[j][std::size_t(3 * i + k)].push_back(r[k][i]);  // glm: r[column][row]
-        for (int i = 0; i < 3; ++i) motion[j][std::size_t(9 + i)].push_back(x.translation[i]);
-        shift = std::max(shift, size(x.translation));
-      }
-    }
-    body_of_[p] = b;
-    bodies_[b].parts.push_back(p);
+    if (body_of_[p] == bodies_.size()) bodies_.emplace_back();
+    bodies_[body_of_[p]].parts.push_back(p);
   }
   for (body& b : bodies_) {
     for (const std::size_t p : b.parts) b.vertices.insert(b.vertices.end(), parts_[p].vertices.begin(), parts_[p].vertices.end());
