@@ -44,15 +44,15 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 
 add_library(posetween_scene STATIC
   src/common/formats.cpp src/common/console.cpp src/common/text_encoding.cpp src/common/files.cpp
-  src/read/read_scene.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
+  src/read/read_scene.cpp src/read/read_all.cpp src/read/header_checks.cpp src/read/double_coordinates.cpp src/read/read_openmesh.cpp
   src/read/read_obj.cpp src/read/read_ply.cpp src/read/read_gltf.cpp src/read/gltf_draco.cpp
-  src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp
-  src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/part_groups.cpp src/plan/plan.cpp
+  src/match/parts.cpp src/match/match.cpp src/match/match_geometry.cpp src/match/assignment.cpp src/match/nearest.cpp src/match/match_vertices.cpp src/match/match_poses.cpp
+  src/plan/motion_plan.cpp src/plan/node_motion.cpp src/plan/part_groups.cpp src/plan/plan.cpp src/plan/plan_settings.cpp src/plan/report_figures.cpp
   src/plan/contact.cpp src/plan/schedule.cpp src/plan/schedule_check.cpp
   src/write/encode_mesh.cpp src/write/gltf_file.cpp src/write/encode_gltf.cpp src/write/encode_gltf_scene.cpp
   src/write/obj_template.cpp src/write/output_files.cpp src/write/write_frames.cpp src/write/encode_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
-  src/job/options.cpp src/job/settings.cpp src/job/poses.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp
+  src/job/options.cpp src/job/settings.cpp src/job/report.cpp src/job/run.cpp src/job/interrupt.cpp
   src/job/command_line.cpp)
 add_library(posetween::scene ALIAS posetween_scene)
 set_target_properties(posetween_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene

@@ -1,5 +1,6 @@
-// The job, stage after stage: read_poses (reading and matching) ->
-// motion_plan -> write_frames, with the report filled as they complete.
+// The job, each stage once, in order: read_scenes (read/) -> match_poses
+// (match/) -> motion_plan (plan/) -> write_frames (write/), with the report
+// filled as they complete. No stage includes job/.
 
 #include <chrono>
 
@@ -8,10 +9,12 @@
 
 #include "common/console.hpp"
 #include "common/formats.hpp"
-#include "job/poses.hpp"
-#include "job/report_figures.hpp"
 #include "job/settings.hpp"
+#include "match/match_poses.hpp"
 #include "plan/node_motion.hpp"
+#include "plan/plan_settings.hpp"
+#include "plan/report_figures.hpp"
+#include "read/read_all.hpp"
 
 namespace posetween::scene {
 namespace {
@@ -145,7 +148,8 @@ void run(const job& j, const events& e, report& out) {
   plan_settings how = plan_settings_of(j, j.inputs.size());
   const output_spec spec = output_spec_of(j);
   const auto t0 = clock::now();
-  poses in = read_poses(j, say);
+  std::vector<std::future<scene_data>> reading = read_scenes(j.inputs);
+  poses in = match_poses({j.inputs, j, j.tolerance}, say, [&reading](std::size_t i) { return reading[i].get(); });
   const scene_data& start = in.start;
   warn_dropped_elements(j.inputs[0], start, in.parts, spec, say);
   const auto t1 = clock::now();

@@ -1,10 +1,9 @@
 #include <posetween/scene/plan.hpp>
 
-#include "job/poses.hpp"
-#include "job/report_figures.hpp"
-#include "job/settings.hpp"
-#include "match/match.hpp"
+#include "match/match_poses.hpp"
 #include "plan/motion_plan.hpp"
+#include "plan/plan_settings.hpp"
+#include "plan/report_figures.hpp"
 
 namespace posetween::scene {
 
@@ -74,14 +73,10 @@ plan plan::from_scenes(std::vector<scene_data> scenes, const std::vector<std::st
   if (scenes.size() < 2) throw usage_error("need at least 2 key poses, got " + std::to_string(scenes.size()));
   if (names.size() != scenes.size())
     throw usage_error("names: " + std::to_string(names.size()) + " for " + std::to_string(scenes.size()) + " scenes");
-  job j;
-  static_cast<motion_settings&>(j) = settings;
-  static_cast<matching_settings&>(j) = matching;
-  j.inputs = names;
   std::vector<std::string> warnings;
   const teller say{[notes](const std::string& m) { if (notes) notes->push_back(m); },
                    [&warnings](const std::string& m) { warnings.push_back(m); }};
-  poses in = match_poses(j, say, [&scenes](std::size_t i) { return std::move(scenes[i]); });
+  poses in = match_poses({names, matching, settings.tolerance}, say, [&scenes](std::size_t i) { return std::move(scenes[i]); });
   std::vector<std::vector<vec3d>> keys;
   keys.push_back(in.start.geometry.positions);
   for (std::size_t k = 1; k < in.keys.size(); ++k) keys.push_back(std::move(in.keys[k].positions));
