@@ -48,22 +48,17 @@ static double max_diff(const double* a, const double* b, size_t n) {
   return d;
 }
 
-int main(void) {
-  /* a tetrahedron, 4 points far from symmetric */
-  double a[12] = {0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3}, b[12], m[16], x[16], out[12], rms = -1, mx = -1;
-  float af[12], bf[12], outf[12];
-  const double t[3] = {4, -5, 6};
+/* fit_rigid: a tetrahedron moved, in double and float; angle pi, 3 points
+ * (flat), far from the origin; collinear (degenerate); refusals. */
+static void test_fit(const double a[12], const double b[12], const double x[16]) {
+  double m[16], rms = -1, mx = -1;
+  float af[12], bf[12];
   int i;
-  make_pose(2.0, 0.6, 0.0, 0.8, t, x);
-  apply(x, a, b, 4);
-
   CHECK(strcmp(pt_version(), "") != 0 && strchr(pt_version(), '.') != NULL);
   CHECK(pt_fit_rigid_d(a, b, 4, m, &rms, &mx) == PT_OK);
   CHECK(max_diff(m, x, 16) < 1e-12 && rms < 1e-12 && mx >= rms);
   for (i = 0; i < 12; ++i) af[i] = (float)a[i], bf[i] = (float)b[i];
   CHECK(pt_fit_rigid_f(af, bf, 4, m, NULL, NULL) == PT_OK && max_diff(m, x, 16) < 1e-5);
-
-  /* angle pi, 3 points (flat), far from the origin */
   {
     double p3[9] = {1e6, 1e6, 1e6, 1e6 + 1, 1e6, 1e6, 1e6, 1e6 + 2, 1e6}, q3[9], pi_pose[16];
     const double far[3] = {1e6, 0, 0};
@@ -71,13 +66,11 @@ int main(void) {
     apply(pi_pose, p3, q3, 3);
     CHECK(pt_fit_rigid_d(p3, q3, 3, m, &rms, NULL) == PT_OK && max_diff(m, pi_pose, 16) < 1e-7);
   }
-  /* collinear: degenerate, still a transform that fits */
   {
     double line[9] = {0, 0, 0, 1, 1, 1, 2, 2, 2}, moved[9];
     for (i = 0; i < 9; ++i) moved[i] = line[i] + 1;
     CHECK(pt_fit_rigid_d(line, moved, 3, m, &rms, NULL) == PT_DEGENERATE && rms < 1e-12 && fabs(m[3] - 1) < 1e-12);
   }
-  /* refusals */
   CHECK(pt_fit_rigid_d(NULL, b, 4, m, NULL, NULL) == PT_NULL_POINTER);
   CHECK(pt_fit_rigid_d(a, b, 4, NULL, NULL, NULL) == PT_NULL_POINTER);
   CHECK(pt_fit_rigid_d(a, b, 0, m, NULL, NULL) == PT_TOO_FEW_POINTS);
@@ -88,28 +81,38 @@ int main(void) {
     CHECK(pt_fit_rigid_d(a, bad, 4, m, NULL, NULL) == PT_NON_FINITE);
     CHECK(strlen(pt_status_string(PT_NON_FINITE)) > 10 && strlen(pt_last_error()) > 0);
   }
+}
 
-  /* interpolate: the ends, the middle (decoupled about the origin), screw */
-  {
-    double id[16], half[16], s0[16], s1[16], twice[12], pivot[3] = {0, 0, 0};
-    const double zero[3] = {0, 0, 0};
-    make_pose(0, 1, 0, 0, zero, id);
-    CHECK(pt_interpolate(id, x, 0, 0, pivot, s0) == PT_OK && max_diff(s0, id, 16) < 1e-15);
-    CHECK(pt_interpolate(id, x, 1, 1, NULL, s1) == PT_OK && max_diff(s1, x, 16) < 1e-12);
-    CHECK(pt_interpolate(id, x, 0.5, 0, pivot, half) == PT_OK);
-    CHECK(fabs(half[3] - 2) < 1e-12 && fabs(half[7] + 2.5) < 1e-12 && fabs(half[11] - 3) < 1e-12);
-    CHECK(pt_interpolate(id, x, 0.5, 1, NULL, half) == PT_OK);
-    apply(half, a, out, 4);
-    apply(half, out, twice, 4);
-    CHECK(max_diff(twice, b, 12) < 1e-12); /* half a screw, twice, is the screw */
-    x[0] *= 2;
-    CHECK(pt_interpolate(id, x, 0.5, 0, NULL, half) == PT_NOT_A_RIGID_MATRIX);
-    x[0] /= 2;
-    CHECK(pt_interpolate(id, x, 0.5, 7, NULL, half) == PT_BAD_MOTION);
-    CHECK(pt_interpolate(NULL, x, 0.5, 0, NULL, half) == PT_NULL_POINTER);
-  }
+/* interpolate: the ends, the middle (decoupled about the origin), screw,
+ * refusals. */
+static void test_interpolate(const double a[12], const double b[12], const double pose[16]) {
+  double x[16], id[16], half[16], s0[16], s1[16], out[12], twice[12], pivot[3] = {0, 0, 0};
+  const double zero[3] = {0, 0, 0};
+  memcpy(x, pose, sizeof x);
+  make_pose(0, 1, 0, 0, zero, id);
+  CHECK(pt_interpolate(id, x, 0, 0, pivot, s0) == PT_OK && max_diff(s0, id, 16) < 1e-15);
+  CHECK(pt_interpolate(id, x, 1, 1, NULL, s1) == PT_OK && max_diff(s1, x, 16) < 1e-12);
+  CHECK(pt_interpolate(id, x, 0.5, 0, pivot, half) == PT_OK);
+  CHECK(fabs(half[3] - 2) < 1e-12 && fabs(half[7] + 2.5) < 1e-12 && fabs(half[11] - 3) < 1e-12);
+  CHECK(pt_interpolate(id, x, 0.5, 1, NULL, half) == PT_OK);
+  apply(half, a, out, 4);
+  apply(half, out, twice, 4);
+  CHECK(max_diff(twice, b, 12) < 1e-12); /* half a screw, twice, is the screw */
+  x[0] *= 2;
+  CHECK(pt_interpolate(id, x, 0.5, 0, NULL, half) == PT_NOT_A_RIGID_MATRIX);
+  x[0] /= 2;
+  CHECK(pt_interpolate(id, x, 0.5, 7, NULL, half) == PT_BAD_MOTION);
+  CHECK(pt_interpolate(NULL, x, 0.5, 0, NULL, half) == PT_NULL_POINTER);
+}
 
-  /* the assignment's component: t = 0 is START, t = 1 is END, exactly */
+/* the assignment's component: t = 0 is START, t = 1 is END, exactly; the
+ * centroid half way at t = 0.5; refusals. */
+static void test_tween_vertices(const double a[12], const double end[12]) {
+  double b[12], out[12];
+  float af[12], bf[12], outf[12];
+  int i;
+  memcpy(b, end, sizeof b);
+  for (i = 0; i < 12; ++i) af[i] = (float)a[i], bf[i] = (float)b[i];
   CHECK(pt_tween_vertices_d(a, b, 4, 0, 1e-4, out) == PT_OK && max_diff(out, a, 12) == 0);
   CHECK(pt_tween_vertices_d(a, b, 4, 1, 1e-4, out) == PT_OK && max_diff(out, b, 12) == 0);
   CHECK(pt_tween_vertices_d(a, b, 4, 0.5, 1e-4, out) == PT_OK);
@@ -133,7 +136,17 @@ int main(void) {
   CHECK(strstr(pt_last_error(), "not a rigid motion") != NULL && strstr(pt_last_error(), "rms") != NULL);
   b[1] = INFINITY;
   CHECK(pt_tween_vertices_d(a, b, 4, 0.5, 1e-4, out) == PT_NON_FINITE);
+}
 
+int main(void) {
+  /* a tetrahedron, 4 points far from symmetric, and its image under x */
+  const double a[12] = {0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3}, t[3] = {4, -5, 6};
+  double b[12], x[16];
+  make_pose(2.0, 0.6, 0.0, 0.8, t, x);
+  apply(x, a, b, 4);
+  test_fit(a, b, x);
+  test_interpolate(a, b, x);
+  test_tween_vertices(a, b);
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }

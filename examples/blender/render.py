@@ -433,9 +433,9 @@ def render_frames(pattern, finals=None):
     stop_if_asked()
 
 
-def main():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    args = parse_args(argv)
+def checked_output(args):
+    """The output's size and extension from the options, refused before any
+    work when wrong (H.264 gets even sizes, with a note)."""
     m = re.fullmatch(r"(\d+)x(\d+)", args.resolution)
     if not m or int(m.group(1)) < 2 or int(m.group(2)) < 2:
         raise render_error("--resolution: '%s' is not WxH" % args.resolution)
@@ -454,14 +454,14 @@ def main():
         png_pattern(args.output)
     if out_ext == ".gif" and not shutil.which("ffmpeg"):
         raise render_error("a GIF needs ffmpeg on PATH (apt-get install ffmpeg)")
-    out_folder = check_writable(args.output)
+    return width, height, out_ext
 
-    # An empty scene (factory startup has a cube, a light and a camera).
-    for o in list(bpy.data.objects):
+
+def load_input(args, width, height):
+    """The animation's objects, frames and fps, into an empty scene."""
+    for o in list(bpy.data.objects):  # factory startup has a cube, a light and a camera
         bpy.data.objects.remove(o, do_unlink=True)
-
-    is_gltf = args.input.lower().endswith((".glb", ".gltf"))
-    if is_gltf:
+    if args.input.lower().endswith((".glb", ".gltf")):
         if not os.path.isfile(args.input):
             raise render_error("%s: no such file" % args.input)
         anim_fps, first_time, last_time = gltf_animation_fps(args.input)
@@ -478,52 +478,70 @@ def main():
         objs, frames = import_obj_sequence(args.input)
     else:
         raise render_error("%s: the input must be a .glb/.gltf or an OBJ frame pattern" % args.input)
+    return objs, frames, fps
 
-    if args.frame_range:
-        fr = re.fullmatch(r"(-?\d+):(-?\d+)", args.frame_range)
-        if not fr or not frames[0] <= int(fr.group(1)) <= int(fr.group(2)) <= frames[1]:
-            raise render_error("--frame-range: '%s' is not A:B within the animation's frames %d:%d"
-                               % (args.frame_range, frames[0], frames[1]))
-        render_range = (int(fr.group(1)), int(fr.group(2)))
+
+def chosen_range(args, frames):
+    """--frame-range A:B within the animation's frames, or all of them."""
+    if not args.frame_range:
+        return frames
+    fr = re.fullmatch(r"(-?\d+):(-?\d+)", args.frame_range)
+    if not fr or not frames[0] <= int(fr.group(1)) <= int(fr.group(2)) <= frames[1]:
+        raise render_error("--frame-range: '%s' is not A:B within the animation's frames %d:%d"
+                           % (args.frame_range, frames[0], frames[1]))
+    return int(fr.group(1)), int(fr.group(2))
+
+
+def write_output(args, out_ext, work, fps, render_range):
+    """Renders the scene's frames in `work` and moves the result to the
+    output: PNG frames, an H.264 movie, or a GIF made by ffmpeg."""
+    scene = bpy.context.scene
+    if out_ext == ".png":
+        scene.render.image_settings.file_format = "PNG"
+        final = png_pattern(args.output)
+        render_frames(os.path.join(work, "frame_####.png"), lambda f: final_frame(final, f))
+    elif out_ext == ".mp4":
+        s = scene.render
+        s.image_settings.file_format = "FFMPEG"
+        s.ffmpeg.format = "MPEG4"
+        s.ffmpeg.codec = "H264"
+        s.ffmpeg.constant_rate_factor = "HIGH"
+        s.ffmpeg.ffmpeg_preset = "GOOD"
+        s.use_file_extension = False
+        render_frames(os.path.join(work, "movie.mp4"))
+        made = glob.glob(os.path.join(work, "movie*.mp4"))
+        if len(made) != 1:
+            raise render_error("%s: Blender's FFMPEG output wrote no movie" % args.output)
+        os.replace(made[0], args.output)
     else:
-        render_range = frames
+        scene.render.image_settings.file_format = "PNG"
+        render_frames(os.path.join(work, "frame_####"))
+        cmd = ["ffmpeg", "-v", "error", "-y", "-framerate", "%g" % fps, "-start_number", str(render_range[0]),
+               "-i", os.path.join(work, "frame_%04d.png"),
+               "-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer",
+               "-loop", "0", os.path.join(work, "out.gif")]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            raise render_error("%s: ffmpeg failed: %s" % (args.output, p.stderr.strip().splitlines()[-1:]))
+        os.replace(os.path.join(work, "out.gif"), args.output)
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    args = parse_args(argv)
+    width, height, out_ext = checked_output(args)
+    out_folder = check_writable(args.output)
+    objs, frames, fps = load_input(args, width, height)
+    render_range = chosen_range(args, frames)
     build_scene(objs, frames, args, width, height)
     scene = bpy.context.scene
     scene.frame_start, scene.frame_end = render_range
     log("%s: %d frames (%d to %d) at %g fps, %dx%d, %s" % (args.input, render_range[1] - render_range[0] + 1,
         render_range[0], render_range[1], fps, width, height, args.engine))
-
     work = tempfile.mkdtemp(prefix=".render-", dir=out_folder)
     stop["work"] = work
     try:
-        if out_ext == ".png":
-            scene.render.image_settings.file_format = "PNG"
-            final = png_pattern(args.output)
-            render_frames(os.path.join(work, "frame_####.png"), lambda f: final_frame(final, f))
-        elif out_ext == ".mp4":
-            s = scene.render
-            s.image_settings.file_format = "FFMPEG"
-            s.ffmpeg.format = "MPEG4"
-            s.ffmpeg.codec = "H264"
-            s.ffmpeg.constant_rate_factor = "HIGH"
-            s.ffmpeg.ffmpeg_preset = "GOOD"
-            s.use_file_extension = False
-            render_frames(os.path.join(work, "movie.mp4"))
-            made = glob.glob(os.path.join(work, "movie*.mp4"))
-            if len(made) != 1:
-                raise render_error("%s: Blender's FFMPEG output wrote no movie" % args.output)
-            os.replace(made[0], args.output)
-        else:
-            scene.render.image_settings.file_format = "PNG"
-            render_frames(os.path.join(work, "frame_####"))
-            cmd = ["ffmpeg", "-v", "error", "-y", "-framerate", "%g" % fps, "-start_number", str(render_range[0]),
-                   "-i", os.path.join(work, "frame_%04d.png"),
-                   "-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer",
-                   "-loop", "0", os.path.join(work, "out.gif")]
-            p = subprocess.run(cmd, capture_output=True, text=True)
-            if p.returncode != 0:
-                raise render_error("%s: ffmpeg failed: %s" % (args.output, p.stderr.strip().splitlines()[-1:]))
-            os.replace(os.path.join(work, "out.gif"), args.output)
+        write_output(args, out_ext, work, fps, render_range)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     log("wrote " + args.output)

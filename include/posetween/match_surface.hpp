@@ -245,6 +245,104 @@ inline void surface_distances(const std::vector<vec3<double>>& from, const surfa
   rms = std::sqrt(s2 / double(from.size()));
 }
 
+/// The starting motions: B's principal frame onto A's, under the four
+/// proper sign choices, and where two moments agree (the others turn freely
+/// about the axis that stands apart) twelve turns about it. Empty when all
+/// three moments agree (the axes say nothing).
+inline std::vector<rigid<double>> axis_starts(const surface_moments& ma, const surface_moments& mb) {
+  const auto ea = sym_eigen<double, 3>(ma.covariance), eb = sym_eigen<double, 3>(mb.covariance);
+  auto axes = [](const sym_eigen_result<double, 3>& e) {
+    return mat3<double>(vec3<double>(e.vectors[0][0], e.vectors[0][1], e.vectors[0][2]),
+                        vec3<double>(e.vectors[1][0], e.vectors[1][1], e.vectors[1][2]),
+                        vec3<double>(e.vectors[2][0], e.vectors[2][1], e.vectors[2][2]));
+  };
+  mat3<double> fa = axes(ea), fb = axes(eb);
+  if (glm::determinant(fa) < 0) fa[2] = -fa[2];
+  if (glm::determinant(fb) < 0) fb[2] = -fb[2];
+  const double l0 = ea.values[0], l1 = ea.values[1], l2 = ea.values[2];
+  const auto close = [](double x, double y) { return std::abs(x - y) <= 0.05 * std::max(x, y); };
+  std::vector<rigid<double>> starts;
+  if (close(l0, l1) && close(l1, l2)) return starts;
+  const int apart = close(l0, l1) ? 2 : close(l1, l2) ? 0 : -1;
+  const int spins = apart < 0 ? 1 : 12;
+  for (int flip = 0; flip < 4; ++flip) {
+    // The four proper sign choices: (+,+,+), (+,-,-), (-,+,-), (-,-,+).
+    const double sx = flip == 2 || flip == 3 ? -1 : 1, sy = flip == 1 || flip == 3 ? -1 : 1;
+    const mat3<double> signs(vec3<double>(sx, 0, 0), vec3<double>(0, sy, 0), vec3<double>(0, 0, sx * sy));
+    for (int k = 0; k < spins; ++k) {
+      mat3<double> spin(1.0);
+      if (apart >= 0) spin = quat<double>::from_axis_angle(fa[apart], 2 * M_PI * k / spins).matrix();
+      const quat<double> q = quat<double>::from_matrix(fb * signs * glm::transpose(fa) * spin);
+      starts.push_back({q, mb.centroid - q.rotate(ma.centroid)});
+    }
+  }
+  return starts;
+}
+
+/// The surface's own vertices (those its triangles use; a vertex no face
+/// uses is not on it).
+inline std::vector<vec3<double>> used_vertices(const surface& a) {
+  std::vector<bool> used(a.v.size(), false);
+  for (const std::uint32_t i : a.tri) used[i] = true;
+  std::vector<vec3<double>> on;
+  for (std::size_t i = 0; i < a.v.size(); ++i)
+    if (used[i]) on.push_back(a.v[i]);
+  return on;
+}
+
+template <class T> rigid<T> narrowed(const rigid<double>& x) {
+  return {{T(x.rotation.x), T(x.rotation.y), T(x.rotation.z), T(x.rotation.w)}, cast<T>(x.translation)};
+}
+
+/// Every start refined on a sample of at most 500 of `on`; those that come
+/// within 4 tolerances refined on all of `on`. Returns the distinct motions
+/// that land within the tolerance; `out` gets the best motion and its
+/// distances (for none within 4 tolerances, the best sample's).
+template <class T>
+std::vector<rigid<double>> refine_starts(const std::vector<rigid<double>>& starts, const std::vector<vec3<double>>& on,
+                                         const surface_locator& locate, double tol, surface_match<T>& out) {
+  std::vector<vec3<double>> sample;
+  const std::size_t stride = std::max<std::size_t>(1, on.size() / 500);
+  for (std::size_t i = 0; i < on.size(); i += stride) sample.push_back(on[i]);
+  std::vector<rigid<double>> fits;
+  double best_rms = std::numeric_limits<double>::infinity(), best_max = 0;
+  auto best = [&](const rigid<double>& x, double rms, double max) {
+    if (rms < best_rms) best_rms = rms, best_max = max, out.transform = narrowed<T>(x);
+  };
+  for (const rigid<double>& x0 : starts) {
+    const rigid<double> coarse = refine_on_surface(sample, locate, x0, tol, 30);
+    double rms = 0, max = 0;
+    surface_distances(sample, locate, coarse, rms, max);
+    if (!(rms <= 4 * tol)) {  // not close: the error reports the best of the sample
+      best(coarse, rms, max);
+      continue;
+    }
+    const rigid<double> x = refine_on_surface(on, locate, coarse, tol, 10);  // from a converged sample: a few steps
+    surface_distances(on, locate, x, rms, max);
+    if (rms <= tol) {
+      bool seen = false;
+      for (const auto& f : fits) seen = seen || (angle_between(f.rotation, x.rotation) < 1e-4 && norm(f.translation - x.translation) <= tol);
+      if (!seen) fits.push_back(x);
+    }
+    best(x, rms, max);
+  }
+  out.rms = T(best_rms);
+  out.max_error = T(best_max);
+  return fits;
+}
+
+/// match_surfaces' checks of its input: ok, or the status to return.
+template <class T> match_status check_surfaces(const surface& a, const surface& b, T tolerance) {
+  if (a.v.size() < 3 || b.v.size() < 3 || a.triangles() == 0 || b.triangles() == 0) return match_status::too_few_points;
+  for (const auto* s : {&a, &b}) {
+    for (const auto& p : s->v)
+      if (!finite(p)) return match_status::non_finite;
+    for (const std::uint32_t i : s->tri)
+      if (i >= s->v.size()) return match_status::non_finite;
+  }
+  return tolerance > T(0) ? match_status::ok : match_status::non_finite;
+}
+
 }  // namespace detail
 
 /// The rigid motion taking surface `from` (vertices and triangles, 3
@@ -253,6 +351,9 @@ inline void surface_distances(const std::vector<vec3<double>>& from, const surfa
 /// may land (absolute, positive).
 /// Returns the motion and how closely `from`'s vertices land on `to`'s
 /// surface (rms, max_error); the status says why not, never throws.
+/// Method: the principal frames of the two surfaces (area moments) give the
+/// starting motions, each refined on the surface (point to plane); the
+/// distinct ones within the tolerance are the symmetries.
 template <class T>
 surface_match<T> match_surfaces(const std::vector<vec3<T>>& from, const std::vector<std::uint32_t>& from_triangles,
                                 const std::vector<vec3<T>>& to, const std::vector<std::uint32_t>& to_triangles,
@@ -263,15 +364,7 @@ surface_match<T> match_surfaces(const std::vector<vec3<T>>& from, const std::vec
   for (const auto& p : to) b.v.push_back(detail::cast<double>(p));
   a.tri = from_triangles;
   b.tri = to_triangles;
-  if (a.v.size() < 3 || b.v.size() < 3 || a.triangles() == 0 || b.triangles() == 0)
-    return out.status = match_status::too_few_points, out;
-  for (const auto* s : {&a, &b}) {
-    for (const auto& p : s->v)
-      if (!detail::finite(p)) return out.status = match_status::non_finite, out;
-    for (const std::uint32_t i : s->tri)
-      if (i >= s->v.size()) return out.status = match_status::non_finite, out;
-  }
-  if (!(tolerance > T(0))) return out.status = match_status::non_finite, out;
+  if ((out.status = detail::check_surfaces(a, b, tolerance)) != match_status::ok) return out;
   const detail::surface_moments ma = detail::moments_of(a), mb = detail::moments_of(b);
   if (!(ma.area > 0) || !(mb.area > 0)) return out.status = match_status::degenerate, out;
   const double s = std::sqrt(mb.area / ma.area);
@@ -279,67 +372,11 @@ surface_match<T> match_surfaces(const std::vector<vec3<T>>& from, const std::vec
     out.scale = T(s);
     return out.status = match_status::scaled, out;
   }
-  const auto ea = detail::sym_eigen<double, 3>(ma.covariance), eb = detail::sym_eigen<double, 3>(mb.covariance);
-  auto axes = [](const detail::sym_eigen_result<double, 3>& e) {
-    return mat3<double>(vec3<double>(e.vectors[0][0], e.vectors[0][1], e.vectors[0][2]),
-                        vec3<double>(e.vectors[1][0], e.vectors[1][1], e.vectors[1][2]),
-                        vec3<double>(e.vectors[2][0], e.vectors[2][1], e.vectors[2][2]));
-  };
-  mat3<double> fa = axes(ea), fb = axes(eb);
-  if (glm::determinant(fa) < 0) fa[2] = -fa[2];
-  if (glm::determinant(fb) < 0) fb[2] = -fb[2];
-  const double l0 = ea.values[0], l1 = ea.values[1], l2 = ea.values[2];
-  const auto close = [](double x, double y) { return std::abs(x - y) <= 0.05 * std::max(x, y); };
-  if (close(l0, l1) && close(l1, l2)) return out.status = match_status::degenerate, out;
-  // The axis that stands apart (when two moments agree, the others turn freely about it).
-  const int apart = close(l0, l1) ? 2 : close(l1, l2) ? 0 : -1;
-  std::vector<rigid<double>> starts;
-  const int spins = apart < 0 ? 1 : 12;
-  for (int flip = 0; flip < 4; ++flip) {
-    // The four proper sign choices: (+,+,+), (+,-,-), (-,+,-), (-,-,+).
-    const double sx = flip == 2 || flip == 3 ? -1 : 1, sy = flip == 1 || flip == 3 ? -1 : 1;
-    const mat3<double> signs(vec3<double>(sx, 0, 0), vec3<double>(0, sy, 0), vec3<double>(0, 0, sx * sy));
-    for (int k = 0; k < spins; ++k) {
-      mat3<double> spin(1.0);
-      if (apart >= 0) spin = quat<double>::from_axis_angle(fa[apart], 2 * M_PI * k / spins).matrix();
-      const mat3<double> r = fb * signs * glm::transpose(fa) * spin;
-      const quat<double> q = quat<double>::from_matrix(r);
-      starts.push_back({q, mb.centroid - q.rotate(ma.centroid)});
-    }
-  }
+  const std::vector<rigid<double>> starts = detail::axis_starts(ma, mb);
+  if (starts.empty()) return out.status = match_status::degenerate, out;
   const detail::surface_locator locate(b);
-  const double tol = double(tolerance);
-  // The surface's own vertices (those its triangles use; a vertex no face
-  // uses is not on it). Every start refined on a sample of at most 500 of
-  // them; those that come within 4 tolerances refined on all of them.
-  std::vector<bool> used(a.v.size(), false);
-  for (const std::uint32_t i : a.tri) used[i] = true;
-  std::vector<vec3<double>> on, sample;
-  for (std::size_t i = 0; i < a.v.size(); ++i)
-    if (used[i]) on.push_back(a.v[i]);
-  const std::size_t stride = std::max<std::size_t>(1, on.size() / 500);
-  for (std::size_t i = 0; i < on.size(); i += stride) sample.push_back(on[i]);
-  std::vector<rigid<double>> fits;
-  double best_rms = std::numeric_limits<double>::infinity(), best_max = 0;
-  for (const rigid<double>& x0 : starts) {
-    const rigid<double> coarse = detail::refine_on_surface(sample, locate, x0, tol, 30);
-    double rms = 0, max = 0;
-    detail::surface_distances(sample, locate, coarse, rms, max);
-    if (!(rms <= 4 * tol)) {  // not close: the error reports the best of the sample
-      if (rms < best_rms) best_rms = rms, best_max = max, out.transform = {{T(coarse.rotation.x), T(coarse.rotation.y), T(coarse.rotation.z), T(coarse.rotation.w)}, detail::cast<T>(coarse.translation)};
-      continue;
-    }
-    const rigid<double> x = detail::refine_on_surface(on, locate, coarse, tol, 10);  // from a converged sample: a few steps
-    detail::surface_distances(on, locate, x, rms, max);
-    if (rms <= tol) {
-      bool seen = false;
-      for (const auto& f : fits) seen = seen || (angle_between(f.rotation, x.rotation) < 1e-4 && detail::norm(f.translation - x.translation) <= tol);
-      if (!seen) fits.push_back(x);
-    }
-    if (rms < best_rms) best_rms = rms, best_max = max, out.transform = {{T(x.rotation.x), T(x.rotation.y), T(x.rotation.z), T(x.rotation.w)}, detail::cast<T>(x.translation)};
-  }
-  out.rms = T(best_rms);
-  out.max_error = T(best_max);
+  const std::vector<vec3<double>> on = detail::used_vertices(a);
+  const std::vector<rigid<double>> fits = detail::refine_starts(starts, on, locate, double(tolerance), out);
   out.symmetries = fits.size();
   if (fits.empty()) return out.status = match_status::no_match, out;
   out.status = fits.size() > 1 ? match_status::symmetric : match_status::ok;
@@ -347,10 +384,9 @@ surface_match<T> match_surfaces(const std::vector<vec3<T>>& from, const std::vec
     std::size_t pick = 0;
     for (std::size_t k = 1; k < fits.size(); ++k)
       if (fits[k].rotation.angle() < fits[pick].rotation.angle()) pick = k;
-    const auto& x = fits[pick];
-    out.transform = {{T(x.rotation.x), T(x.rotation.y), T(x.rotation.z), T(x.rotation.w)}, detail::cast<T>(x.translation)};
+    out.transform = detail::narrowed<T>(fits[pick]);
     double rms = 0, max = 0;
-    detail::surface_distances(on, locate, x, rms, max);
+    detail::surface_distances(on, locate, fits[pick], rms, max);
     out.rms = T(rms);
     out.max_error = T(max);
   }

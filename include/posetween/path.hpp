@@ -165,6 +165,9 @@ template <class T> class pose_path {
   };
   place locate(W t, bool rates) const;
   rigid<T> linear_at(const place& p) const;
+  // make_path's steps over keys_ and times_ (checked).
+  path_status fit_segments();
+  path_status build_smooth();
   vec3<T> derivative(W t, int order, bool of_pivot) const;
 
   path_status status_ = path_status::ok;
@@ -201,87 +204,100 @@ template <class W> twist<W> twist_with(const vec3<W>& omega, const vec3<W>& tran
 
 }  // namespace detail
 
+namespace detail {
+
+/// make_path's checks of its arguments: ok, or the first problem.
+template <class T>
+path_status check_keys(const std::vector<rigid<T>>& keys, const std::vector<T>& times, const path_options<T>& options) {
+  if (keys.size() < 2) return path_status::too_few_keys;
+  if (times.size() != keys.size()) return path_status::size_mismatch;
+  if (!options.turns.empty() && options.turns.size() != keys.size() - 1) return path_status::turns_mismatch;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const auto& q = keys[i].rotation;
+    if (!std::isfinite(times[i]) || !finite(keys[i].translation) ||
+        !(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w)))
+      return path_status::non_finite;
+    POSETWEEN_ASSERT(is_unit(q), "make_path: non-unit key rotation");
+    if (i > 0 && !(times[i] > times[i - 1])) return path_status::times_not_increasing;
+  }
+  return finite(options.pivot) ? path_status::ok : path_status::non_finite;
+}
+
+}  // namespace detail
+
+/// Each segment's body rotation vector (its turns included) and, for a
+/// linear screw path, its twist.
+template <class T> path_status pose_path<T>::fit_segments() {
+  for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
+    const quat<W> qa = detail::widen<W>(keys_[i].rotation), qb = detail::widen<W>(keys_[i + 1].rotation);
+    vec3<W> r = posetween::log(qa.conjugate() * qb);
+    const int k = options_.turns.empty() ? 0 : options_.turns[i];
+    if (k != 0) {
+      const W th = detail::norm(r);
+      if (!(th > W(0))) return path_status::undefined_turn_axis;
+      r *= (th + W(2) * detail::pi<W>() * W(k)) / th;
+    }
+    rotvec_.push_back(r);
+    if (options_.segment_motion == motion::screw && options_.kind == path_kind::linear) {
+      const rigid<W> a{qa, detail::cast<W>(keys_[i].translation)}, b{qb, detail::cast<W>(keys_[i + 1].translation)};
+      screw_.push_back(detail::twist_with(r, (a.inverse() * b).translation));
+    }
+  }
+  return path_status::ok;
+}
+
+/// Smooth: the rotation spline over the keys plus auxiliary knots that cut
+/// segments of more than a half turn, and the pivot's spline over the keys.
+/// Their number first: bounded before anything is allocated.
+template <class T> path_status pose_path<T>::build_smooth() {
+  const std::size_t segments = keys_.size() - 1;
+  std::size_t knot_count = 1, turn_knots = 0;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const W angle = detail::norm(rotvec_[i]);
+    const W parts = angle > detail::pi<W>() ? std::ceil(angle / detail::pi<W>()) : W(1);
+    if (!(parts <= W(options_.max_turn_knots) + W(1))) return path_status::too_many_turns;
+    knot_count += std::size_t(parts);
+    turn_knots += std::size_t(parts) - 1;
+    if (turn_knots > options_.max_turn_knots) return path_status::too_many_turns;
+  }
+  std::vector<W> knots{times_[0]};
+  first_knot_.push_back(0);
+  std::vector<quat<W>> q{detail::widen<W>(keys_[0].rotation)};
+  std::vector<vec3<W>> pieces, pivots;
+  for (const rigid<T>& key : keys_) pivots.push_back(detail::cast<W>(key.apply(options_.pivot)));
+  for (std::size_t i = 0; i < segments; ++i) {
+    const vec3<W>& r = rotvec_[i];
+    const W angle = detail::norm(r);
+    const std::size_t parts = angle > detail::pi<W>() ? std::size_t(std::ceil(angle / detail::pi<W>())) : 1;
+    const quat<W> qa = detail::widen<W>(keys_[i].rotation);
+    const W t0 = times_[i], dt = times_[i + 1] - t0;
+    for (std::size_t j = 1; j <= parts; ++j) {
+      pieces.push_back(r / W(parts));
+      knots.push_back(j == parts ? times_[i + 1] : t0 + dt * W(j) / W(parts));
+      q.push_back(j == parts ? detail::widen<W>(keys_[i + 1].rotation) : qa * posetween::exp(r * (W(j) / W(parts))));
+    }
+    first_knot_.push_back(knots.size() - 1);
+  }
+  const std::size_t by_work = std::max<std::size_t>(8, options_.max_work / knot_count);
+  const int iterations = int(std::min<std::size_t>(std::size_t(std::max(0, options_.max_iterations)), by_work));
+  rotation_.build(std::move(knots), std::move(q), pieces, options_.ends, iterations, W(512) * detail::eps<W>());
+  iterations_ = rotation_.iterations;
+  if (!rotation_.converged) return path_status::not_converged;
+  pivot_.build(times_, std::move(pivots), options_.ends);
+  return path_status::ok;
+}
+
 template <class T>
 pose_path<T> make_path(const std::vector<rigid<T>>& keys, const std::vector<T>& times,
                        const path_options<T>& options) {
-  using W = detail::wide<T>;
   pose_path<T> path;
   path.options_ = options;
-  auto fail = [&](path_status s) {
-    path.status_ = s;
-    return path;
-  };
-  if (keys.size() < 2) return fail(path_status::too_few_keys);
-  if (times.size() != keys.size()) return fail(path_status::size_mismatch);
-  if (!options.turns.empty() && options.turns.size() != keys.size() - 1) return fail(path_status::turns_mismatch);
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const auto& q = keys[i].rotation;
-    if (!std::isfinite(times[i]) || !detail::finite(keys[i].translation) ||
-        !(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w)))
-      return fail(path_status::non_finite);
-    POSETWEEN_ASSERT(detail::is_unit(q), "make_path: non-unit key rotation");
-    if (i > 0 && !(times[i] > times[i - 1])) return fail(path_status::times_not_increasing);
-  }
-  if (!detail::finite(options.pivot)) return fail(path_status::non_finite);
+  path.status_ = detail::check_keys(keys, times, options);
+  if (path.status_ != path_status::ok) return path;
   path.keys_ = keys;
   path.times_.assign(times.begin(), times.end());
-
-  const std::size_t segments = keys.size() - 1;
-  for (std::size_t i = 0; i < segments; ++i) {
-    const quat<W> qa = detail::widen<W>(keys[i].rotation), qb = detail::widen<W>(keys[i + 1].rotation);
-    vec3<W> r = posetween::log(qa.conjugate() * qb);
-    const int k = options.turns.empty() ? 0 : options.turns[i];
-    if (k != 0) {
-      const W th = detail::norm(r);
-      if (!(th > W(0))) return fail(path_status::undefined_turn_axis);
-      r *= (th + W(2) * detail::pi<W>() * W(k)) / th;
-    }
-    path.rotvec_.push_back(r);
-    if (options.segment_motion == motion::screw && options.kind == path_kind::linear) {
-      const rigid<W> a{qa, detail::cast<W>(keys[i].translation)}, b{qb, detail::cast<W>(keys[i + 1].translation)};
-      path.screw_.push_back(detail::twist_with(r, (a.inverse() * b).translation));
-    }
-  }
-  if (options.kind == path_kind::linear) return path;
-
-  // Smooth: the rotation spline over the keys plus auxiliary knots that cut
-  // segments of more than a half turn, and the pivot's spline over the keys.
-  // Their number first: bounded before anything is allocated.
-  std::size_t knot_count = 1, turn_knots = 0;
-  for (std::size_t i = 0; i < segments; ++i) {
-    const W angle = detail::norm(path.rotvec_[i]);
-    const W parts = angle > detail::pi<W>() ? std::ceil(angle / detail::pi<W>()) : W(1);
-    if (!(parts <= W(options.max_turn_knots) + W(1))) return fail(path_status::too_many_turns);
-    knot_count += std::size_t(parts);
-    turn_knots += std::size_t(parts) - 1;
-    if (turn_knots > options.max_turn_knots) return fail(path_status::too_many_turns);
-  }
-  std::vector<W> knots{path.times_[0]};
-  path.first_knot_.push_back(0);
-  std::vector<quat<W>> q{detail::widen<W>(keys[0].rotation)};
-  std::vector<vec3<W>> pieces;
-  std::vector<vec3<W>> pivots;
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    pivots.push_back(detail::cast<W>(keys[i].apply(options.pivot)));
-  for (std::size_t i = 0; i < segments; ++i) {
-    const vec3<W>& r = path.rotvec_[i];
-    const W angle = detail::norm(r);
-    const std::size_t parts = angle > detail::pi<W>() ? std::size_t(std::ceil(angle / detail::pi<W>())) : 1;
-    const quat<W> qa = detail::widen<W>(keys[i].rotation);
-    const W t0 = path.times_[i], dt = path.times_[i + 1] - t0;
-    for (std::size_t j = 1; j <= parts; ++j) {
-      pieces.push_back(r / W(parts));
-      knots.push_back(j == parts ? path.times_[i + 1] : t0 + dt * W(j) / W(parts));
-      q.push_back(j == parts ? detail::widen<W>(keys[i + 1].rotation) : qa * posetween::exp(r * (W(j) / W(parts))));
-    }
-    path.first_knot_.push_back(knots.size() - 1);
-  }
-  const std::size_t by_work = std::max<std::size_t>(8, options.max_work / knot_count);
-  const int iterations = int(std::min<std::size_t>(std::size_t(std::max(0, options.max_iterations)), by_work));
-  path.rotation_.build(std::move(knots), std::move(q), pieces, options.ends, iterations, W(512) * detail::eps<W>());
-  path.iterations_ = path.rotation_.iterations;
-  if (!path.rotation_.converged) return fail(path_status::not_converged);
-  path.pivot_.build(path.times_, std::move(pivots), options.ends);
+  path.status_ = path.fit_segments();
+  if (path.status_ == path_status::ok && options.kind != path_kind::linear) path.status_ = path.build_smooth();
   return path;
 }
 
