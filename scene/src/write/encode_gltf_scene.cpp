@@ -1,10 +1,14 @@
 #include "write/encode_gltf_scene.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <initializer_list>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -15,6 +19,7 @@
 #include <posetween/quat.hpp>
 
 #include "common/files.hpp"
+#include "write/for_each_index.hpp"
 #include "write/gltf_file.hpp"
 
 namespace posetween::scene {
@@ -137,6 +142,67 @@ struct appender {
     accessors.push_back(std::move(a));
     return int(accessors.size()) - 1;
   }
+};
+
+/// Arrays of many small objects (per moving node: two accessors, two
+/// samplers, two channels; 24,576 for 4,096 nodes) kept as JSON text and
+/// spliced into the document's dump in place of placeholder strings: as
+/// nlohmann objects they cost a quarter of the write.
+class spliced_arrays {
+ public:
+  spliced_arrays() {
+    std::random_device r;
+    tag_ = "\x1fposetween-" + std::to_string(r()) + std::to_string(r()) + "-";
+  }
+  /// The string that stands for array k's objects in the document.
+  json placeholder(int k) const { return json(tag_ + std::to_string(k)); }
+  /// One piece of an object: text, or a number (written as it is).
+  struct piece {
+    piece(const char* t) : text(t) {}
+    piece(std::size_t v) : number(v), is_number(true) {}
+    piece(int v) : number(std::size_t(v)), is_number(true) {}  // indices: never negative here
+    const char* text = nullptr;
+    std::size_t number = 0;
+    bool is_number = false;
+  };
+  /// Appends to array k the object made of `pieces`, one after the other.
+  void add(int k, std::initializer_list<piece> pieces) {
+    std::string& t = text_[k];
+    if (count_[k]++) t += ',';
+    for (const piece& p : pieces) {
+      if (!p.is_number) {
+        t += p.text;
+        continue;
+      }
+      char digits[24];
+      const auto end = std::to_chars(digits, digits + sizeof digits, p.number).ptr;
+      t.append(digits, end);
+    }
+  }
+  std::size_t count(int k) const { return count_[k]; }
+  /// `dumped` with each placeholder (a JSON string) replaced by its objects.
+  std::string spliced(const std::string& dumped) const {
+    std::string out;
+    out.reserve(dumped.size() + text_[0].size() + text_[1].size() + text_[2].size());
+    std::vector<std::pair<std::size_t, int>> where;  // in the dump's order (its keys sorted)
+    for (int k = 0; k < 3; ++k)
+      if (count_[k]) {
+        const std::size_t at = dumped.find(placeholder(k).dump());
+        if (at == std::string::npos) throw std::logic_error("spliced_arrays: a placeholder is missing");
+        where.emplace_back(at, k);
+      }
+    std::sort(where.begin(), where.end());
+    std::size_t from = 0;
+    for (const auto& [at, k] : where) {
+      out.append(dumped, from, at - from).append(text_[k]);
+      from = at + placeholder(k).dump().size();
+    }
+    return out.append(dumped, from, std::string::npos);
+  }
+
+ private:
+  std::string tag_, text_[3];
+  std::size_t count_[3] = {0, 0, 0};
 };
 
 std::string unbase64(const std::string& in) {
@@ -325,13 +391,13 @@ std::vector<trs_track> trs_tracks(const std::vector<scene_node>& nodes, const sc
     }
     return moves;
   };
+  for_each_index(nodes.size(), m.workers, [&](std::size_t n) {
+    if (!reached[n] || m.motions[n].empty()) return;
+    out[n].written = make(n);
+    if (!out[n].written) out[n] = trs_track{};  // a motion that keeps START's pose: no channel
+  });
   bool any = false;
-  for (std::size_t n = 0; n < nodes.size(); ++n)
-    if (reached[n] && !m.motions[n].empty()) {
-      out[n].written = make(n);
-      if (!out[n].written) out[n] = trs_track{};  // a motion that keeps START's pose: no channel
-      any = any || out[n].written;
-    }
+  for (const trs_track& t : out) any = any || t.written;
   if (!any)
     for (std::size_t n = 0; n < nodes.size(); ++n)
       if (reached[n] && nodes[n].mesh >= 0) {
@@ -408,14 +474,26 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   std::vector<float> times;
   for (const double t : motion.times) times.push_back(float(t));
   const int input = add.accessor(times, "SCALAR", 1, true);
-  json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
+  // Every track's floats one after the other in one buffer view (a view
+  // each would be 8,192 more JSON objects for 4,096 nodes).
+  std::vector<std::size_t> at(nodes.size(), 0);
+  while (data.size() % 4) data.push_back('\0');
+  const std::size_t first = data.size();
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (tracks[n].written) {
+      at[n] = data.size() - first;
+      for (const auto* v : {&tracks[n].translations, &tracks[n].rotations})
+        data.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(float));
+    }
+  const int block = data.size() > first ? int(doc["bufferViews"].size()) : -1;
+  if (block >= 0) doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", first}, {"byteLength", data.size() - first}});
+  spliced_arrays text;  // [0] accessors, [1] samplers, [2] channels
+  const std::size_t outputs = doc["accessors"].size();
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (!tracks[n].written) continue;
     if (!tracks[n].trs)
       fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
                             ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
-    const std::vector<float>& tr = tracks[n].translations;
-    const std::vector<float>& ro = tracks[n].rotations;
     json& node = doc["nodes"][n];
     if (node.contains("matrix")) {  // animated nodes must use TRS
       vec3d t, s;
@@ -426,12 +504,22 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
       node["rotation"] = {q.x, q.y, q.z, q.w};
       node["scale"] = {s.x, s.y, s.z};
     }
-    for (const auto& [values, path, width] : {std::tuple{&tr, "translation", 3}, std::tuple{&ro, "rotation", 4}}) {
-      anim["samplers"].push_back({{"input", input},
-                                  {"output", add.accessor(*values, width == 3 ? "VEC3" : "VEC4", std::size_t(width), false)},
-                                  {"interpolation", "LINEAR"}});
-      anim["channels"].push_back({{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", n}, {"path", path}}}});
+    std::size_t offset = at[n];
+    for (const auto& [values, path, width] : {std::tuple{&tracks[n].translations, "translation", 3},
+                                              std::tuple{&tracks[n].rotations, "rotation", 4}}) {
+      const std::size_t k = text.count(1);  // this sampler's index, and its output accessor's - outputs
+      text.add(0, {"{\"bufferView\":", block, ",\"byteOffset\":", offset, ",\"componentType\":5126,\"count\":",
+                   values->size() / std::size_t(width), width == 3 ? ",\"type\":\"VEC3\"}" : ",\"type\":\"VEC4\"}"});
+      text.add(1, {"{\"input\":", input, ",\"output\":", outputs + k, ",\"interpolation\":\"LINEAR\"}"});
+      text.add(2, {"{\"sampler\":", k, ",\"target\":{\"node\":", n, ",\"path\":\"", path, "\"}}"});
+      offset += values->size() * sizeof(float);
     }
+  }
+  json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
+  if (text.count(1) > 0) {
+    doc["accessors"].push_back(text.placeholder(0));
+    anim["samplers"].push_back(text.placeholder(1));
+    anim["channels"].push_back(text.placeholder(2));
   }
   // First: Blender plays only the first animation of a file.
   doc["animations"].insert(doc["animations"].begin(), std::move(anim));
@@ -440,10 +528,10 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   if (!binary) doc["buffers"][std::size_t(buffer)]["uri"] = "data:application/octet-stream;base64," + base64(data);
 
   if (!binary) {
-    put(doc.dump());
+    put(text.spliced(doc.dump()));
     return;
   }
-  const around_buffer a = glb_around(output_path, doc.dump(), data.size());
+  const around_buffer a = glb_around(output_path, text.spliced(doc.dump()), data.size());
   put(a.before);
   put(data);
   put(a.after);

@@ -22,6 +22,7 @@ namespace posetween::scene {
 struct scene_motion {
   std::vector<double> times;                             // seconds, one per frame
   std::vector<std::vector<posetween::rigidd>> motions;  // [node][frame]
+  unsigned workers = 1;                                  // threads for the tracks
 };
 
 /// The bytes of START's document (read again from `start_path`) with the

@@ -10,6 +10,7 @@
 #include "common/files.hpp"
 #include "write/encode_gltf.hpp"
 #include "write/encode_gltf_scene.hpp"
+#include "write/for_each_index.hpp"
 #include "write/gltf_file.hpp"
 #include "write/obj_template.hpp"
 #include <posetween/scene/viewer.hpp>
@@ -50,29 +51,6 @@ animated_node body_node(const motion_plan& plan, const mesh& start, std::size_t 
     }
   }
   return a;
-}
-
-/// fn(i) for i in [0, count), on `workers` threads (each a contiguous
-/// share); the first exception rethrown once all have stopped.
-template <class F> void for_each_index(std::size_t count, unsigned workers, F&& fn) {
-  workers = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(workers, count / 64)));  // not for a handful
-  if (workers == 1) {
-    for (std::size_t i = 0; i < count; ++i) fn(i);
-    return;
-  }
-  std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> errors(workers);
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        for (std::size_t i = count * w / workers; i < count * (w + 1) / workers; ++i) fn(i);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
 }
 
 /// What the page shows beside the animation: the pose files' names, N,
@@ -134,6 +112,7 @@ void write_scene_animation(const motion_plan& plan, const scene_data& start, con
   motion.motions.resize(start.nodes.size());
   for (long k = spec.first; k <= spec.last; ++k) motion.times.push_back(double(k) / spec.fps);
   const unsigned workers = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
+  motion.workers = workers;
   const auto track = [&](std::vector<posetween::rigidd>& m, auto&& pose) {
     m.reserve(motion.times.size());
     for (long k = spec.first; k <= spec.last; ++k) m.push_back(pose(k));
