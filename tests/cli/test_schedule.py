@@ -222,6 +222,10 @@ class stagger_and_errors(schedule_case):
         self.assertEqual(next(p for p in by_file["schedule"]["parts"] if p["name"] == "north")["start"], [0.0])
 
     def test_together_is_byte_for_byte_todays(self):
+        # The default and --schedule together write the same bytes, and
+        # that is today's motion: every part at once over the whole shot
+        # (the crossing boxes translate, so frame k is START + k / 19 of
+        # the way, exactly, for every part at every frame).
         keys = self.scene(sc.cross)
         outs = []
         for i, extra in enumerate(([], ["--schedule", "together"])):
@@ -230,6 +234,12 @@ class stagger_and_errors(schedule_case):
             self.assertEqual(rc, 0, err)
             outs.append(open(path, "rb").read())
         self.assertEqual(outs[0], outs[1])
+        folder = os.path.join(self.dir, "together")
+        rc, _, err = run(*keys, "-n", 20, "-o", os.path.join(folder, "f%03d.obj"), "--schedule", "together")
+        self.assertEqual(rc, 0, err)
+        first, last = mf.read_obj(keys[0])[0], mf.read_obj(keys[1])[0]
+        for k, frame in enumerate(frames_of(folder, 20)):
+            np.testing.assert_allclose(frame, first + (last - first) * k / 19, rtol=0, atol=1e-5)
 
     def fails(self, code, keys, *options, says=()):
         out = os.path.join(self.dir, "bad")

@@ -21,8 +21,7 @@ body_shapes::~body_shapes() = default;
 bool body_shapes::apart(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&, double) const {
   return true;
 }
-double body_shapes::distance(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&,
-                             double) const {
+double body_shapes::distance(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&) const {
   return 0;
 }
 
@@ -152,10 +151,8 @@ bool body_shapes::apart(std::size_t a, const posetween::rigidd& xa, std::size_t 
   return !closer_than(*impl_->models[a], *impl_->models[b], tf, gap);
 }
 
-double body_shapes::distance(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
-                             double enough) const {
-  const double spheres = glm::length(xa.apply(pivot_[a]) - xb.apply(pivot_[b])) - radius_[a] - radius_[b];
-  if (spheres > enough) return spheres;
+double body_shapes::distance(std::size_t a, const posetween::rigidd& xa, std::size_t b,
+                             const posetween::rigidd& xb) const {
   ++queries_;
   // An absolute error lets FCL stop early: the distance it returns is that
   // of a real pair of triangles, at most abs_err above the true one.

@@ -30,11 +30,10 @@ class body_shapes {
   /// The largest distance of a vertex of body b from its pivot.
   double radius(std::size_t b) const { return radius_[b]; }
   /// A lower bound on the distance between bodies a and b in the poses xa
-  /// and xb (START's coordinates to the world): 0 when they touch or
-  /// intersect. When the bounding spheres are farther apart than `enough`,
-  /// their distance (no mesh query).
-  double distance(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
-                  double enough) const;
+  /// and xb (START's coordinates to the world), at most the tolerance the
+  /// shapes were made with below the true distance; 0 when they touch or
+  /// intersect.
+  double distance(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb) const;
   /// Whether bodies a and b in the poses xa and xb are at least `gap`
   /// apart (false: some pair of their triangles is closer). Faster than
   /// distance: it stops at the first pair found closer.

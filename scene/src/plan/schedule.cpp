@@ -55,14 +55,19 @@ std::vector<double> ranks_from_file(const motion_plan& plan, const std::string& 
   return ranks;
 }
 
+/// The centre of the box around every body's bounding sphere at START.
+vec3d scene_centre(const motion_plan& plan, const body_shapes& shapes) {
+  box all;
+  for (std::size_t b = 0; b < plan.bodies().size(); ++b) all.add(plan.bodies()[b].pivot, shapes.radius(b));
+  return (all.lo + all.hi) * 0.5;
+}
+
 /// Each body's rank under --order (lower goes first).
-std::vector<double> order_ranks(const motion_plan& plan, const body_shapes& shapes, const std::string& order) {
+std::vector<double> order_ranks(const motion_plan& plan, const body_shapes& shapes, const std::string& order,
+                                const vec3d& centre) {
   const auto& bodies = plan.bodies();
   std::vector<double> ranks(bodies.size(), 0);
   if (order == "distance" || order == "size") {
-    box all;
-    for (std::size_t b = 0; b < bodies.size(); ++b) all.add(bodies[b].pivot, shapes.radius(b));
-    const vec3d centre = (all.lo + all.hi) * 0.5;
     for (std::size_t b = 0; b < bodies.size(); ++b)
       ranks[b] = order == "size" ? shapes.radius(b) : -glm::length(bodies[b].pivot - centre);
     return ranks;
@@ -420,10 +425,7 @@ std::size_t contact_frames(segment_planner& sp, const std::vector<mover>& m, dou
     const double f = double(k) / any.df * makespan;
     bool contact = false;
     for (const auto& [a, b] : pairs) {
-      if (((m[a].at_first(f) || m[b].at_first(f)) && sp.exempt_first(a, b)) ||
-          ((m[a].at_next(f) || m[b].at_next(f)) && sp.exempt_next(a, b)))
-        continue;
-      if ((m[a].at_first(f) && m[b].at_first(f)) || (m[a].at_next(f) && m[b].at_next(f))) continue;
+      if (sp.skipped(a, m[a], b, m[b], f)) continue;
       const rigidd xa = m[a].pose(f), xb = m[b].pose(f);
       if (least && !sp.apart(a, xa, b, xb, least->d)) {
         const double d = sp.distance(a, xa, b, xb);
@@ -562,9 +564,8 @@ schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spe
                       " is one part, so there is nothing to schedule (give a scene of parts: glTF nodes, OBJ objects " +
                       "or groups, or --parts components)");
   const body_shapes shapes(plan.start(), plan.parts(), plan.bodies(), spec.clearance * plan.diagonal() / 4);
-  const std::vector<double> ranks = order_ranks(plan, shapes, spec.order);
-  box all;
-  for (std::size_t b = 0; b < plan.bodies().size(); ++b) all.add(plan.bodies()[b].pivot, shapes.radius(b));
+  const vec3d centre = scene_centre(plan, shapes);
+  const std::vector<double> ranks = order_ranks(plan, shapes, spec.order, centre);
   schedule_outcome out;
   schedule_record& rec = out.record;
   rec.mode = name_of(spec);
@@ -579,7 +580,7 @@ schedule_outcome make_schedule(const motion_plan& plan, const schedule_spec& spe
       r.movers = staggered(sp, ranks, spec, r.makespan);
       r.blockers.assign(sp.size(), {});
     } else {
-      free_planner fp(sp, ranks, (all.lo + all.hi) * 0.5);
+      free_planner fp(sp, ranks, centre);
       fp.run();
       r.movers = fp.movers();
       r.makespan = std::max(1.0, fp.makespan());

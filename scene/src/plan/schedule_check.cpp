@@ -142,10 +142,7 @@ verdict segment_planner::certify(std::size_t a, const mover& ma, std::size_t b, 
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double lo = cuts[i], hi = cuts[i + 1], mid = (lo + hi) / 2;
     if (!(hi > lo)) continue;
-    const bool a0 = ma.at_first(mid), b0 = mb.at_first(mid), a1 = ma.at_next(mid), b1 = mb.at_next(mid);
-    if ((a0 || b0) && exempt_first(a, b)) continue;
-    if ((a1 || b1) && exempt_next(a, b)) continue;
-    if ((a0 && b0) || (a1 && b1)) continue;  // both in the same key pose and not exempt: apart
+    if (skipped(a, ma, b, mb, mid)) continue;
     const verdict v = halve(a, ma, b, mb, lo, hi);
     if (v.contact) return v;
   }

@@ -92,10 +92,17 @@ class segment_planner {
     return shapes_.apart(a, xa, b, xb, gap);
   }
   double distance(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb) const {
-    return shapes_.distance(a, xa, b, xb, std::numeric_limits<double>::infinity());
+    return shapes_.distance(a, xa, b, xb);
   }
   bool exempt_first(std::size_t a, std::size_t b) const { return first_.count(key_of(a, b)) > 0; }
   bool exempt_next(std::size_t a, std::size_t b) const { return next_.count(key_of(a, b)) > 0; }
+  /// Whether pair (a, b) needs no check at time f: exempt in the key pose
+  /// either is in, or both in the same key pose (where, not exempt, they
+  /// are apart). Constant between the movers' window boundaries.
+  bool skipped(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f) const {
+    const bool a0 = ma.at_first(f), b0 = mb.at_first(f), a1 = ma.at_next(f), b1 = mb.at_next(f);
+    return ((a0 || b0) && exempt_first(a, b)) || ((a1 || b1) && exempt_next(a, b)) || (a0 && b0) || (a1 && b1);
+  }
   const std::vector<std::pair<std::size_t, std::size_t>>& contacts(bool next) const {
     return next ? next_list_ : first_list_;
   }
