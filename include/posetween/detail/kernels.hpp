@@ -99,14 +99,14 @@ template <class V> inline V sin_small(V z) {
 /// to rounding (w_a as cos(t phi) - cos(phi) w_b would be a difference of
 /// numbers near 1 where t nears 1).
 template <class V> POSETWEEN_ALWAYS_INLINE inline void half_arc(V d2, V s2, V& h, V& inv_sin) {
-  const auto far = d2 > s2 * (tan_pi_8 * tan_pi_8);
+  const auto beyond = d2 > s2 * (tan_pi_8 * tan_pi_8);
   const V d = lane_sqrt(d2), s = lane_sqrt(s2);
   const V zero{};
-  const V x = lane_select(far, d - s, d) / lane_select(far, d + s, s);
+  const V x = lane_select(beyond, d - s, d) / lane_select(beyond, d + s, s);
   inv_sin = (s2 + d2) * (0.5 / (d * s));
-  // pi/4 + atan(x) (far) or atan(x), the polynomial's part added last.
+  // pi/4 + atan(x) beyond tan(pi/8), else atan(x); the polynomial's part added last.
   const V u = x * x;
-  h = (lane_select(far, zero + pi_4_hi, zero) + (x + lane_select(far, zero + pi_4_lo, zero))) +
+  h = (lane_select(beyond, zero + pi_4_hi, zero) + (x + lane_select(beyond, zero + pi_4_lo, zero))) +
       (x * u) * poly(atan_p, u);
 }
 

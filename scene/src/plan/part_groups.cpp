@@ -42,11 +42,11 @@ class grouping {
 
   std::vector<std::size_t> run() {
     std::vector<std::size_t> body_of(parts_, 0);
-    std::vector<std::size_t> near;
+    std::vector<std::size_t> nearby;
     for (std::size_t p = 0; p < parts_; ++p) {
-      candidates(p, near);
+      candidates(p, nearby);
       std::size_t b = representative_.size();
-      for (const std::size_t c : near)
+      for (const std::size_t c : nearby)
         if (agree(p, representative_[c])) {
           b = c;
           break;
