@@ -192,7 +192,8 @@ TEST_CASE("slerp kernels: atan and sin against long double libm", "[slerp]") {
       worst_atan = std::max(worst_atan, ulps(detail::kernel::atan_small(x), std::atan((long double)x)));
     const double z = f * pi_2;
     const double e = ulps(detail::kernel::sin_small(z), std::sin((long double)z));
-    (z <= pi_2 / 2 ? worst_sin_low : worst_sin) = std::max(z <= pi_2 / 2 ? worst_sin_low : worst_sin, e);
+    double& worst_here = z <= pi_2 / 2 ? worst_sin_low : worst_sin;
+    worst_here = std::max(worst_here, e);
     worst_sin_low = std::max(worst_sin_low, ulps(detail::kernel::sin_small(f * 1e-9), std::sin((long double)(f * 1e-9))));
   }
   INFO("atan " << worst_atan << " ulp, sin to pi/4 " << worst_sin_low << " ulp, sin to pi/2 " << worst_sin << " ulp");
@@ -232,7 +233,9 @@ TEMPLATE_TEST_CASE("slerp over arrays: the same as slerp one by one", "[slerp]",
   std::vector<quat<T>> in_place = a;
   slerp(in_place.data(), b.data(), t.data(), in_place.data(), n);
   CHECK(in_place == out);
-  slerp(a.data(), b.data(), t.data(), out.data(), 0);  // nothing to do
+  const std::vector<quat<T>> before = out;
+  slerp(a.data(), b.data(), t.data(), out.data(), 0);  // nothing to do: out untouched
+  CHECK(out == before);
 }
 
 TEST_CASE("slerp: t spread over [0, 1] agrees with long double to rounding", "[slerp]") {

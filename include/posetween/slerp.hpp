@@ -98,8 +98,7 @@ struct quat_lanes {
 /// slerp_scalar's arithmetic in the two lanes of kernel::lane_pair, each t
 /// in [0, 1], its branches as selects: slerp(a, b, t) lane by lane. dab:
 /// dot(a, b) as slerp_scalar computes it (in T), for the short way. Written
-/// out component by
-/// component: GCC at -O2 keeps loops over arrays in memory.
+/// out component by component: GCC at -O2 keeps loops over arrays in memory.
 POSETWEEN_ALWAYS_INLINE inline quat_lanes slerp_lanes(const quat_lanes& a, const quat_lanes& b, kernel::lane_pair dab,
                                                       kernel::lane_pair t) {
   using v2 = kernel::lane_pair;
@@ -139,8 +138,8 @@ template <class T> void slerp_two(const quat<T>* a, const quat<T>* b, const T* t
 
 /// slerp_scalar in double for t in [0, 1] (not 0) with the kernel's
 /// arithmetic: scalars where GCC keeps them branch-free, lanes where it
-/// would branch (the short way's sign) and where two values share a step
-/// (d and s; the two weights' sines in one polynomial).
+/// would branch (the short way's sign, the half arc's reduction) and where
+/// two values share a step (the two weights' sines in one polynomial).
 template <class T> quat<T> slerp_one(const quat<T>& a, const quat<T>& b, double t) {
   using v2 = kernel::lane_pair;
   const double ax = a.x, ay = a.y, az = a.z, aw = a.w, bx = b.x, by = b.y, bz = b.z, bw = b.w;

@@ -1,15 +1,17 @@
 #pragma once
 /// \file detail/kernels.hpp
 /// The arithmetic of slerp in double without a call into libm: atan on
-/// [0, 1] and sin on [0, pi/2] as polynomials, and the slerp weights
-/// built on them, written once for a scalar "lane" type V (double) and for
-/// GCC and Clang's vector of two doubles (the batched slerp), so that the
-/// compiler keeps the whole computation in registers, branch-free, and the
-/// two forms give the same bits.
+/// [0, 1] and sin on [0, pi/2] as polynomials, and the half arc the slerp
+/// weights are built on, written once for a scalar "lane" type V (double)
+/// and for GCC and Clang's vector of two doubles, so that the compiler
+/// keeps the whole computation in registers, branch-free, and the two forms
+/// do the same arithmetic (the same bits unless the compiler contracts
+/// multiply-adds differently).
 ///
 /// The coefficients are printed by scripts/slerp_kernels.py (Chebyshev fits
 /// at 60 digits); tests/slerp_test.cpp checks every kernel against long
-/// double's libm to an ulp.
+/// double's libm (atan and sin to pi/4 within an ulp, sin to pi/2 within
+/// three).
 
 #include <cmath>
 #include <cstddef>
