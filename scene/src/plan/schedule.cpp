@@ -113,7 +113,8 @@ class free_planner {
   enum status { waiting, planned, not_freed };
   std::vector<std::size_t> blocking_order();
   bool fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers);
-  std::optional<double> earliest(std::size_t a, body_timing t);
+  std::optional<double> earliest(std::size_t a, body_timing t,
+                                 double before = std::numeric_limits<double>::infinity());
   bool place(std::size_t a, body_timing t);
   bool place_led(std::size_t a);
   bool clear_at(std::size_t a, const vec3d& slide, bool next) const;
@@ -130,6 +131,7 @@ class free_planner {
   std::vector<std::size_t> sequence_;  // the planned bodies, in the order planned
   double makespan_ = 0;
   bool conservative_ = true;  // fits() keeps clear of the bodies not yet planned, in their first key poses
+  std::size_t last_ = std::size_t(-1), last_of_ = std::size_t(-1);  // the body that stopped fits(last_of_, ...)
 };
 
 /// The blocking graph's topological order: a's own motion meeting b in its
@@ -190,17 +192,26 @@ std::vector<std::size_t> free_planner::blocking_order() {
 bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers) {
   const mover ma{&sp_.track_of(a), t};
   const box sa = sp_.sweep(ma);
-  bool ok = true;
-  for (std::size_t b = 0; b < sp_.size(); ++b) {
+  const auto meets = [&](std::size_t b) {
     const bool later = state_[b] == waiting && sp_.moves(b);
-    if (b == a || (later && !conservative_) || !sa.meets(boxes_[b])) continue;
+    if (b == a || (later && !conservative_) || !sa.meets(boxes_[b])) return false;
     const bool moving = state_[b] == planned;
     const mover& mb = movers_[b];
     const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
     const double f1 = moving ? std::max(ma.end(), mb.end()) : later ? ma.end() : ma.end() + 1;
-    if (!sp_.certify(a, ma, b, mb, f0, f1).contact) continue;
+    return sp_.certify(a, ma, b, mb, f0, f1).contact;
+  };
+  // The body that stopped the last check of a, first: a start that fails
+  // mostly fails on the same body as the one before it.
+  if (!blockers && last_ < sp_.size() && last_of_ == a && meets(last_)) return false;
+  bool ok = true;
+  for (std::size_t b = 0; b < sp_.size(); ++b) {
+    if ((!blockers && last_of_ == a && b == last_) || !meets(b)) continue;
     ok = false;
-    if (!blockers) return false;
+    if (!blockers) {
+      last_ = b, last_of_ = a;
+      return false;
+    }
     blockers->push_back(b);
   }
   return ok;
@@ -218,8 +229,9 @@ void free_planner::accept(std::size_t a, const body_timing& t) {
 /// moment every planned body is done (later, nothing changes), then
 /// refined by halving between the last start that failed and the first
 /// that fits, to 1/128 window. Nothing if it fits neither at once nor once
-/// every planned body is done.
-std::optional<double> free_planner::earliest(std::size_t a, body_timing t) {
+/// every planned body is done; infinity if it fits there but not before
+/// `before` (the scan stops as soon as it cannot).
+std::optional<double> free_planner::earliest(std::size_t a, body_timing t, double before) {
   // First the two ends: when a body is in the way for good, both fail (and
   // so, nearly always, does every start between): this saves the scan.
   t.start = 0;
@@ -232,6 +244,7 @@ std::optional<double> free_planner::earliest(std::size_t a, body_timing t) {
     if (fits(a, t, nullptr)) break;
     failed = t.start;
     if (t.start >= makespan_) return std::nullopt;
+    if (failed >= before) return std::numeric_limits<double>::infinity();  // the refined start is above failed
   }
   for (int i = 0; i < 4 && failed >= 0; ++i) {
     body_timing u = t;
@@ -295,7 +308,7 @@ bool free_planner::place_led(std::size_t a) {
         body_timing t;
         if (kind != 1) t.lead_out = out, t.out_share = 0.25;
         if (kind != 0) t.lead_in = in, t.in_share = 0.25;
-        const std::optional<double> s = earliest(a, t);
+        const std::optional<double> s = earliest(a, t, best ? best->start : std::numeric_limits<double>::infinity());
         if (!s) continue;
         t.start = *s;
         if (!best || t.start < best->start) best = t;
