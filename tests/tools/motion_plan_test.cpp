@@ -2,10 +2,13 @@
 // positions per frame out.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "plan/motion_plan.hpp"
 #include "plan/part_groups.hpp"
+#include "plan/schedule_check.hpp"
 
 using namespace posetween::scene;
 using posetween::quatd;
@@ -324,4 +327,64 @@ TEST_CASE("group_by_motion: the grid finds what trying every body finds", "[stag
     CHECK(bodies > 60);   // the parts 1.1 and 3 times off are bodies of their own
     CHECK(bodies < 400);  // and the rest joined
   }
+}
+
+namespace {
+
+/// The distance from x to the segment [p, q].
+double to_segment(const vec3d& x, const vec3d& p, const vec3d& q) {
+  const vec3d d = q - p;
+  const double l = posetween::detail::dot(d, d);
+  const double t = l > 0 ? std::clamp(posetween::detail::dot(x - p, d) / l, 0.0, 1.0) : 0.0;
+  return posetween::detail::norm(x - (p + d * t));
+}
+
+sweep_chain one_capsule(const vec3d& p, const vec3d& q, double r) {
+  sweep_chain c;
+  c.at = {p, q};
+  c.radius = {r};
+  c.lo = glm::min(p, q) - vec3d(r);
+  c.hi = glm::max(p, q) + vec3d(r);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("schedule: capsules meet exactly when their segments come within the radii and the gap", "[stages][plan]") {
+  std::mt19937_64 g(30);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto point = [&] { return vec3d(u(g), u(g), u(g)); };
+  int near = 0, far = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    vec3d p0 = point(), p1 = point(), q0 = point(), q1 = point();
+    switch (trial % 6) {  // the hard cases: a point, parallel, collinear, crossing, far from the origin
+      case 1: p1 = p0; break;
+      case 2: q1 = q0 + (p1 - p0) * 0.5; break;
+      case 3: q0 = p0 + (p1 - p0) * 2.0, q1 = p0 + (p1 - p0) * 3.0; break;
+      case 4: q0 = (p0 + p1) * 0.5 + vec3d(0, 0, 0.3), q1 = (p0 + p1) * 0.5 - vec3d(0, 0, 0.3); break;
+      case 5: for (vec3d* x : {&p0, &p1, &q0, &q1}) *x += vec3d(1e5, -2e5, 3e5); break;
+      default: break;
+    }
+    const double ra = 0.2 * (u(g) + 1), rb = 0.2 * (u(g) + 1), gap = 0.05 * (u(g) + 1);
+    // An upper bound of the segments' distance, within `err` of it.
+    double brute = std::numeric_limits<double>::infinity();
+    const int samples = 2000;
+    for (int k = 0; k <= samples; ++k) brute = std::min(brute, to_segment(p0 + (p1 - p0) * (double(k) / samples), q0, q1));
+    const double err = posetween::detail::norm(p1 - p0) / samples + 1e-9 * (1 + posetween::detail::norm(p0));
+    const bool meets = chains_meet(one_capsule(p0, p1, ra), one_capsule(q0, q1, rb), gap);
+    if (brute < ra + rb + gap - 1e-12 * (1 + posetween::detail::norm(p0))) {
+      CHECK(meets);
+      ++near;
+    } else if (brute - err > ra + rb + gap) {
+      CHECK_FALSE(meets);
+      ++far;
+    }
+    // A sphere (one sample) against the capsule: the same rule.
+    const sweep_chain ball = point_chain(q0, rb);
+    const double d = to_segment(q0, p0, p1);
+    if (std::abs(d - (ra + rb + gap)) > 1e-9 * (1 + posetween::detail::norm(p0)))
+      CHECK(chains_meet(one_capsule(p0, p1, ra), ball, gap) == (d < ra + rb + gap));
+  }
+  CHECK(near > 300);
+  CHECK(far > 300);
 }

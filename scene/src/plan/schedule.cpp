@@ -9,6 +9,7 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include <posetween/scene/errors.hpp>
 
@@ -99,9 +100,12 @@ class free_planner {
       : sp_(sp), ranks_(ranks), centre_(centre) {
     for (std::size_t b = 0; b < sp.size(); ++b) {
       movers_.push_back(sp.at_rest(b));
-      boxes_.push_back(sp.still_box(b, false));
+      chains_.push_back(sp.still_chain(b, false));
     }
     state_.assign(sp.size(), waiting);
+    variants_.resize(sp.size());
+    variant_.assign(sp.size(), 0);
+    for (std::size_t b = 0; b < sp.size(); ++b) variant_of(b, sp.at_rest(b).t);
   }
   /// Plans every moving body; the movers in units of one window.
   void run();
@@ -119,13 +123,51 @@ class free_planner {
   bool place_led(std::size_t a);
   bool clear_at(std::size_t a, const vec3d& slide, bool next) const;
   void accept(std::size_t a, const body_timing& t);
-  void unplan_from(std::size_t i, std::deque<std::size_t>& queue);
+  void unplan(const std::vector<char>& out, std::deque<std::size_t>& queue);
+  void compact();
+  std::size_t variant_of(std::size_t a, const body_timing& t);
+  bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b);
+  void set_rest(std::size_t b);
+
+  /// A body's timing without its start (what its motion is), and the
+  /// chain around it.
+  struct variant {
+    std::array<double, 10> key;
+    sweep_chain chain;
+  };
+  /// A certified check's question: a (variant va) against b (variant vb),
+  /// over which interval (kind: both windows; a's window; a's window and
+  /// one more), and when: b's start less a's where both move (the check
+  /// depends on that alone), else a's start (where b is at rest, its
+  /// window's ends still cut the halving).
+  struct question {
+    std::size_t a, va, b, vb;
+    int kind;
+    double d;
+    bool operator==(const question& o) const {
+      return a == o.a && va == o.va && b == o.b && vb == o.vb && kind == o.kind && d == o.d;
+    }
+  };
+  struct question_hash {
+    std::size_t operator()(const question& q) const {
+      std::uint64_t h = q.a * 0x9e3779b97f4a7c15ull ^ (q.b + 0x632be59bd9b4e019ull) * 0xbf58476d1ce4e5b9ull;
+      h ^= (q.va * 31 + q.vb * 131 + std::uint64_t(q.kind)) * 0x94d049bb133111ebull;
+      h ^= std::hash<double>()(q.d) + 0x9e3779b9 + (h << 6) + (h >> 2);
+      return std::size_t(h);
+    }
+  };
 
   segment_planner& sp_;
   const std::vector<double>& ranks_;
   vec3d centre_;
   std::vector<mover> movers_;
-  std::vector<box> boxes_;
+  std::vector<sweep_chain> chains_;  // each body's, as it is now (planned: its sweep; else its first key pose)
+  std::vector<std::vector<variant>> variants_;
+  std::vector<std::size_t> variant_;  // each body's, as it is now
+  // Every certified check made: planning again after an unplanning asks
+  // the same questions, and the answers do not change (a motion's check
+  // depends only on the two starts' difference).
+  std::unordered_map<question, bool, question_hash> verdicts_;
   std::vector<status> state_;
   std::vector<std::vector<std::size_t>> blockers_;
   std::vector<std::size_t> sequence_;  // the planned bodies, in the order planned
@@ -145,14 +187,16 @@ std::vector<std::size_t> free_planner::blocking_order() {
     if (!sp_.moves(a)) continue;
     moving.push_back(a);
     const mover ma{&sp_.track_of(a), body_timing{}};
-    const box sa = sp_.sweep(ma);
+    const sweep_chain sa = sp_.chain(ma);
     for (std::size_t b = 0; b < n; ++b) {
       if (b == a || !sp_.moves(b)) continue;
-      if (sa.meets(sp_.still_box(b, false)) && sp_.certify(a, ma, b, sp_.at_rest(b), 0, 1).contact) {
+      if (chains_meet(sa, sp_.still_chain(b, false), sp_.clearance()) &&
+          sp_.certify(a, ma, b, sp_.at_rest(b), 0, 1).contact) {
         after[b].push_back(a);
         ++before[a];
       }
-      if (sa.meets(sp_.still_box(b, true)) && sp_.certify(a, ma, b, at_next_pose(sp_, b), 0, 1).contact) {
+      if (chains_meet(sa, sp_.still_chain(b, true), sp_.clearance()) &&
+          sp_.certify(a, ma, b, at_next_pose(sp_, b), 0, 1).contact) {
         after[a].push_back(b);
         ++before[b];
       }
@@ -189,24 +233,54 @@ std::vector<std::size_t> free_planner::blocking_order() {
 /// its window); otherwise those are planned later, against it. With
 /// `blockers`, every body it meets is listed (else the first stops the
 /// check).
-bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers) {
+/// The variant of body a with timing t (its start aside), registered on
+/// first sight with its chain.
+std::size_t free_planner::variant_of(std::size_t a, const body_timing& t) {
+  const std::array<double, 10> key{t.length,      t.out_share,   t.in_share,    t.lead_out.x, t.lead_out.y,
+                                   t.lead_out.z,  t.lead_in.x,   t.lead_in.y,   t.lead_in.z,
+                                   double(t.freed) + 2 * double(t.still)};
+  auto& list = variants_[a];
+  for (std::size_t v = 0; v < list.size(); ++v)
+    if (list[v].key == key) return v;
+  body_timing at0 = t;
+  at0.start = 0;
+  list.push_back({key, sp_.chain(mover{&sp_.track_of(a), at0})});
+  return list.size() - 1;
+}
+
+/// Whether body a (variant va, timing t) meets body b as b is now, over
+/// the time that matters (certified; answers kept).
+bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b) {
+  const bool later = state_[b] == waiting && sp_.moves(b);
+  if (b == a || (later && !conservative_)) return false;
+  if (!chains_meet(variants_[a][va].chain, chains_[b], sp_.clearance())) return false;
+  const bool moving = state_[b] == planned;
   const mover ma{&sp_.track_of(a), t};
-  const box sa = sp_.sweep(ma);
-  const auto meets = [&](std::size_t b) {
-    const bool later = state_[b] == waiting && sp_.moves(b);
-    if (b == a || (later && !conservative_) || !sa.meets(boxes_[b])) return false;
-    const bool moving = state_[b] == planned;
-    const mover& mb = movers_[b];
-    const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
-    const double f1 = moving ? std::max(ma.end(), mb.end()) : later ? ma.end() : ma.end() + 1;
-    return sp_.certify(a, ma, b, mb, f0, f1).contact;
-  };
+  const mover& mb = movers_[b];
+  const question q{a, va, b, variant_[b], moving ? 0 : later ? 1 : 2, moving ? mb.t.start - t.start : t.start};
+  const auto it = verdicts_.find(q);
+  if (it != verdicts_.end()) return it->second;
+  const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
+  const double f1 = moving ? std::max(ma.end(), mb.end()) : later ? ma.end() : ma.end() + 1;
+  const bool contact = sp_.certify(a, ma, b, mb, f0, f1).contact;
+  verdicts_.emplace(q, contact);
+  return contact;
+}
+
+/// Whether body a with timing t keeps clear of the bodies planned so far
+/// (as planned), of those not freed (in their first key poses) and, while
+/// conservative_, of those not planned yet (in their first key poses, over
+/// its window); otherwise those are planned later, against it. With
+/// `blockers`, every body it meets is listed (else the first stops the
+/// check).
+bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers) {
+  const std::size_t va = variant_of(a, t);
   // The body that stopped the last check of a, first: a start that fails
   // mostly fails on the same body as the one before it.
-  if (!blockers && last_ < sp_.size() && last_of_ == a && meets(last_)) return false;
+  if (!blockers && last_ < sp_.size() && last_of_ == a && meets(a, va, t, last_)) return false;
   bool ok = true;
   for (std::size_t b = 0; b < sp_.size(); ++b) {
-    if ((!blockers && last_of_ == a && b == last_) || !meets(b)) continue;
+    if ((!blockers && last_of_ == a && b == last_) || !meets(a, va, t, b)) continue;
     ok = false;
     if (!blockers) {
       last_ = b, last_of_ = a;
@@ -217,9 +291,17 @@ bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::si
   return ok;
 }
 
+/// Body b back at rest in its first key pose.
+void free_planner::set_rest(std::size_t b) {
+  movers_[b] = sp_.at_rest(b);
+  chains_[b] = sp_.still_chain(b, false);
+  variant_[b] = variant_of(b, movers_[b].t);
+}
+
 void free_planner::accept(std::size_t a, const body_timing& t) {
   movers_[a] = mover{&sp_.track_of(a), t};
-  boxes_[a] = sp_.sweep(movers_[a]);
+  variant_[a] = variant_of(a, t);
+  chains_[a] = variants_[a][variant_[a]].chain;
   state_[a] = planned;
   sequence_.push_back(a);
   makespan_ = std::max(makespan_, movers_[a].end());
@@ -267,13 +349,13 @@ bool free_planner::place(std::size_t a, body_timing t) {
 /// clear of every other body there.
 bool free_planner::clear_at(std::size_t a, const vec3d& slide, bool next) const {
   const track& ta = sp_.track_of(a);
-  rigidd x = ta.at(next ? 1 : 0);
+  rigidd x = sp_.key_pose(a, next);
   box here;
   here.add(x.apply(ta.plan->bodies()[a].pivot) + slide, sp_.radius(a) + sp_.clearance());
   x.translation += slide;
   for (std::size_t b = 0; b < sp_.size(); ++b) {
     if (b == a || !here.meets(sp_.still_box(b, next))) continue;
-    if (!sp_.apart(a, x, b, sp_.track_of(b).at(next ? 1 : 0), sp_.clearance())) return false;
+    if (!sp_.apart(a, x, b, sp_.key_pose(b, next), sp_.clearance())) return false;
   }
   return true;
 }
@@ -319,70 +401,124 @@ bool free_planner::place_led(std::size_t a) {
   return true;
 }
 
-/// Returns the planned bodies from sequence_[i] on to the queue's front
-/// (in their order).
-void free_planner::unplan_from(std::size_t i, std::deque<std::size_t>& queue) {
-  for (std::size_t j = sequence_.size(); j-- > i;) {
+/// Returns the planned bodies listed in `out` to the queue's front (in the
+/// order they were planned); the others keep their plans.
+void free_planner::unplan(const std::vector<char>& out, std::deque<std::size_t>& queue) {
+  std::vector<std::size_t> kept;
+  for (std::size_t j = sequence_.size(); j-- > 0;) {
     const std::size_t b = sequence_[j];
+    if (!out[b]) continue;
     state_[b] = waiting;
-    movers_[b] = sp_.at_rest(b);
-    boxes_[b] = sp_.still_box(b, false);
+    set_rest(b);
     queue.push_front(b);
   }
-  sequence_.resize(i);
+  for (const std::size_t b : sequence_)
+    if (!out[b]) kept.push_back(b);
+  sequence_ = kept;
   makespan_ = 0;
   for (const std::size_t b : sequence_) makespan_ = std::max(makespan_, movers_[b].end());
 }
 
+/// Every planned body, the last to end first, moved to its earliest start
+/// among all the others as planned (a body planned early was planned
+/// before those that now wait for it, and a body planned late may find
+/// room earlier once they are all known), while that shortens the shot.
+void free_planner::compact() {
+  conservative_ = false;  // every body is planned or stays
+  for (int round = 0; round < 4; ++round) {
+    std::vector<std::size_t> by_end = sequence_;
+    std::sort(by_end.begin(), by_end.end(), [&](std::size_t x, std::size_t y) {
+      return movers_[x].end() != movers_[y].end() ? movers_[x].end() > movers_[y].end() : x < y;
+    });
+    bool moved = false;
+    for (const std::size_t a : by_end) {
+      const body_timing t = movers_[a].t;
+      if (t.start <= 0) continue;
+      const std::optional<double> s = earliest(a, t, t.start);
+      if (!s || !(*s < t.start)) continue;
+      body_timing u = t;
+      u.start = *s;
+      movers_[a] = mover{&sp_.track_of(a), u};
+      moved = true;
+    }
+    makespan_ = 0;
+    for (const std::size_t b : sequence_) makespan_ = std::max(makespan_, movers_[b].end());
+    if (!moved) break;
+  }
+  conservative_ = true;
+}
+
 /// Prioritised planning in the blocking graph's order. A body that cannot
-/// move around those planned before it is tried once more before them
-/// (they are planned again after it); failing that, it stays in its first
-/// key pose, and the bodies planned before it that now meet it are planned
-/// again (after it), so that the result is free.
+/// move around those planned before it is tried once more before the first
+/// of them in its way; failing that, it stays in its first key pose, and
+/// the planned bodies that now meet it are planned again. For the first 4
+/// placements a body, planning again takes every body planned after the
+/// first one concerned (each body is planned only against those before it:
+/// the better schedule); after that, only the bodies concerned, so that a
+/// scene that keeps asking for it (1,000 boxes flying through each other's
+/// places) still ends.
 void free_planner::run() {
   std::deque<std::size_t> queue;
   for (const std::size_t a : blocking_order()) queue.push_back(a);
   blockers_.assign(sp_.size(), {});
   std::vector<char> promoted(sp_.size(), 0);
+  const std::size_t budget = 4 * sp_.size();
+  std::size_t placements = 0;
+  // Plans again the planned bodies for which `concerned` holds: from the
+  // first of them on, or (past the budget) only those.
+  const auto replan = [&](const auto& concerned) {
+    std::vector<char> out(sp_.size(), 0);
+    bool any = false;
+    for (const std::size_t b : sequence_) {
+      out[b] = any && placements <= budget ? 1 : concerned(b);
+      any = any || out[b];
+    }
+    unplan(out, queue);
+    return any;
+  };
   while (!queue.empty()) {
     const std::size_t a = queue.front();
     queue.pop_front();
+    ++placements;
     conservative_ = true;
     if (place(a, body_timing{}) || place_led(a)) continue;
     conservative_ = false;  // then around the planned bodies only: the rest will keep clear of it
     const bool placed = place(a, body_timing{}) || place_led(a);
     conservative_ = true;
     if (placed) continue;
-    std::size_t from = sequence_.size();
-    if (!promoted[a]) {  // once: plan it before the first planned body in its way
+    if (!promoted[a]) {  // once: plan it before the planned bodies in its way
       promoted[a] = 1;
       body_timing t;
       t.start = makespan_;
       std::vector<std::size_t> in_way;
       fits(a, t, &in_way);
-      for (std::size_t i = 0; i < sequence_.size(); ++i)
-        if (std::find(in_way.begin(), in_way.end(), sequence_[i]) != in_way.end()) from = std::min(from, i);
-      if (from < sequence_.size()) {
-        unplan_from(from, queue);
+      if (replan([&](std::size_t b) { return std::find(in_way.begin(), in_way.end(), b) != in_way.end(); })) {
         queue.push_front(a);
         continue;
       }
     }
     state_[a] = not_freed;
-    movers_[a] = sp_.at_rest(a);
-    boxes_[a] = sp_.still_box(a, false);
-    // The first planned body that now meets it, and every one after it
-    // (they were planned around those before), are planned again.
-    from = 0;
-    while (from < sequence_.size()) {
-      const mover& mb = movers_[sequence_[from]];
-      if (sp_.sweep(mb).meets(boxes_[a]) &&
-          sp_.certify(sequence_[from], mb, a, movers_[a], mb.t.start, mb.end() + 1).contact)
-        break;
-      ++from;
-    }
-    unplan_from(from, queue);
+    set_rest(a);
+    replan([&](std::size_t b) {
+      const mover& mb = movers_[b];
+      return chains_meet(chains_[b], chains_[a], sp_.clearance()) &&
+             sp_.certify(b, mb, a, movers_[a], mb.t.start, mb.end() + 1).contact;
+    });
   }
+  // Those not freed, once more each (around every body as planned, which
+  // stays as it is): the plans made after a body stayed may leave it room.
+  conservative_ = false;
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t a = 0; a < sp_.size(); ++a) {
+      if (state_[a] != not_freed) continue;
+      state_[a] = waiting;
+      if (place(a, body_timing{}) || place_led(a)) again = true;
+      else state_[a] = not_freed;
+    }
+  }
+  conservative_ = true;
+  compact();
   for (std::size_t a = 0; a < sp_.size(); ++a) {
     if (state_[a] != not_freed) continue;
     body_timing t;
@@ -454,13 +590,21 @@ std::size_t contact_frames(segment_planner& sp, const std::vector<mover>& m, dou
   return count;
 }
 
-/// The pairs whose sweeps meet.
+/// The pairs whose sweeps (chains of capsules) come within the clearance.
 std::vector<std::pair<std::size_t, std::size_t>> near_pairs(const segment_planner& sp, const std::vector<mover>& m) {
+  std::vector<sweep_chain> chains;
   std::vector<box> boxes;
-  for (const mover& x : m) boxes.push_back(sp.sweep(x));
+  for (const mover& x : m) {
+    chains.push_back(sp.chain(x));
+    box b;
+    b.add(chains.back().lo, sp.clearance());
+    b.add(chains.back().hi, sp.clearance());
+    boxes.push_back(b);
+  }
   std::vector<std::pair<std::size_t, std::size_t>> out;
   for (const auto& p : overlapping(boxes))
-    if (sp.moves(p.first) || sp.moves(p.second)) out.push_back(p);
+    if ((sp.moves(p.first) || sp.moves(p.second)) && chains_meet(chains[p.first], chains[p.second], sp.clearance()))
+      out.push_back(p);
   return out;
 }
 

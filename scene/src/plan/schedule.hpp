@@ -15,6 +15,11 @@
 // still in their first key poses); failing that, with a lead-out (and its
 // mirror) along a free direction; failing that, once more after the
 // others; failing that, it is not freed and stays in its first key pose.
+// Bodies not freed are tried once more at the end, and every planned body
+// is moved to its earliest start among all the others (last to end first).
+// Pairs are checked only where their sweeps (chains of capsules along the
+// pivots' paths) come within the clearance, and each check is kept: after
+// 4 placements a body, planning again takes only the bodies concerned.
 //
 // Certified, not sampled: over a time interval a body moves no point
 // farther than its offset's travel plus its pivot's arc length plus r

@@ -88,14 +88,18 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping(const std::vector<b
 segment_planner::segment_planner(const motion_plan& plan, const body_shapes& shapes, std::size_t s, double clearance,
                                  const std::function<bool()>& cancelled)
     : plan_(plan), shapes_(shapes), clearance_(clearance), cancelled_(cancelled) {
-  for (std::size_t b = 0; b < plan.bodies().size(); ++b) tracks_.push_back(make_track(plan, b, s, shapes.radius(b)));
+  for (std::size_t b = 0; b < plan.bodies().size(); ++b) {
+    tracks_.push_back(make_track(plan, b, s, shapes.radius(b)));
+    first_poses_.push_back(tracks_[b].at(0));
+    next_poses_.push_back(tracks_[b].at(1));
+  }
   find_key_contacts(false);
   find_key_contacts(true);
 }
 
 box segment_planner::still_box(std::size_t b, bool next) const {
   box x;
-  x.add(tracks_[b].at(next ? 1 : 0).apply(plan_.bodies()[b].pivot), shapes_.radius(b));
+  x.add(key_pose(b, next).apply(plan_.bodies()[b].pivot), shapes_.radius(b));
   return x;
 }
 
@@ -114,6 +118,94 @@ box segment_planner::sweep(const mover& m) const {
   return x;
 }
 
+namespace {
+
+/// The least distance between segments [p0, p1] and [q0, q1] (Ericson,
+/// Real-Time Collision Detection, 5.1.9).
+double segment_distance(const vec3d& p0, const vec3d& p1, const vec3d& q0, const vec3d& q1) {
+  const vec3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
+  if (a <= 1e-300 && e <= 1e-300) return glm::length(r);
+  double s = 0, t = 0;
+  if (a <= 1e-300) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = glm::dot(d1, r);
+    if (e <= 1e-300) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = glm::dot(d1, d2), denom = a * e - b * b;
+      s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  }
+  return glm::length((p0 + d1 * s) - (q0 + d2 * t));
+}
+
+bool boxes_meet(const vec3d& lo1, const vec3d& hi1, const vec3d& lo2, const vec3d& hi2, double gap) {
+  for (int k = 0; k < 3; ++k)
+    if (lo1[k] > hi2[k] + gap || lo2[k] > hi1[k] + gap) return false;
+  return true;
+}
+
+/// Capsule k of a chain (a sphere when the chain has one sample).
+void capsule(const sweep_chain& c, std::size_t k, vec3d& p, vec3d& q, vec3d& lo, vec3d& hi) {
+  p = c.at[k];
+  q = c.at.size() > 1 ? c.at[k + 1] : p;
+  lo = glm::min(p, q) - vec3d(c.radius[k]);
+  hi = glm::max(p, q) + vec3d(c.radius[k]);
+}
+
+}  // namespace
+
+sweep_chain point_chain(const vec3d& centre, double radius) {
+  sweep_chain c;
+  c.at = {centre};
+  c.radius = {radius};
+  c.lo = centre - vec3d(radius);
+  c.hi = centre + vec3d(radius);
+  return c;
+}
+
+bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap) {
+  if (!boxes_meet(a.lo, a.hi, b.lo, b.hi, gap)) return false;
+  vec3d p, q, lo, hi, r, s, lo2, hi2;
+  for (std::size_t i = 0; i < a.radius.size(); ++i) {
+    capsule(a, i, p, q, lo, hi);
+    if (!boxes_meet(lo, hi, b.lo, b.hi, gap)) continue;
+    for (std::size_t j = 0; j < b.radius.size(); ++j) {
+      capsule(b, j, r, s, lo2, hi2);
+      if (boxes_meet(lo, hi, lo2, hi2, gap) && segment_distance(p, q, r, s) < a.radius[i] + b.radius[j] + gap)
+        return true;
+    }
+  }
+  return false;
+}
+
+sweep_chain segment_planner::chain(const mover& m) const {
+  const std::size_t b = m.tr->b;
+  if (!m.t.freed || !m.tr->moves) return still_chain(b, false);
+  const vec3d pivot = plan_.bodies()[b].pivot;
+  constexpr int chords = 16;
+  sweep_chain c;
+  const auto f = [&](int k) { return m.t.start + m.t.length * k / chords; };
+  for (int k = 0; k <= chords; ++k) c.at.push_back(m.pose(f(k)).apply(pivot));
+  for (int k = 0; k < chords; ++k) c.radius.push_back(shapes_.radius(b) + m.travel(f(k), f(k + 1)) / 2);
+  c.lo = c.hi = c.at[0];
+  for (int k = 0; k < chords; ++k)
+    for (const vec3d& p : {c.at[k], c.at[k + 1]}) {
+      c.lo = glm::min(c.lo, p - vec3d(c.radius[k]));
+      c.hi = glm::max(c.hi, p + vec3d(c.radius[k]));
+    }
+  return c;
+}
+
+sweep_chain segment_planner::still_chain(std::size_t b, bool next) const {
+  return point_chain(key_pose(b, next).apply(plan_.bodies()[b].pivot), shapes_.radius(b));
+}
+
 void segment_planner::find_key_contacts(bool next) {
   std::vector<box> boxes;
   for (std::size_t b = 0; b < size(); ++b) {
@@ -124,7 +216,8 @@ void segment_planner::find_key_contacts(bool next) {
   }
   for (const auto& [a, b] : overlapping(boxes)) {
     if (!moves(a) && !moves(b)) continue;  // two bodies at rest never need checking
-    const rigidd xa = tracks_[a].at(next ? 1 : 0), xb = tracks_[b].at(next ? 1 : 0);
+    const rigidd& xa = key_pose(a, next);
+    const rigidd& xb = key_pose(b, next);
     if (!shapes_.apart(a, xa, b, xb, clearance_)) {
       (next ? next_ : first_).insert(key_of(a, b));
       (next ? next_list_ : first_list_).emplace_back(a, b);

@@ -65,6 +65,22 @@ struct box {
 /// Pairs (i < j) of boxes that overlap (sorted by their low x, swept).
 std::vector<std::pair<std::size_t, std::size_t>> overlapping(const std::vector<box>& boxes);
 
+/// Where a body can be over its window, as a chain of capsules along its
+/// pivot's path: a chord between each two of 17 samples, its radius the
+/// body's radius plus half what any point travels between them (a point
+/// that travels T between two places stays within T / 2 of the chord
+/// between them). Much tighter than a box around a long diagonal flight.
+struct sweep_chain {
+  std::vector<vec3d> at;       // the pivot's samples (one for a body at rest)
+  std::vector<double> radius;  // per chord (one for a body at rest)
+  vec3d lo{0}, hi{0};          // the box around every capsule
+};
+
+/// A chain of one sphere.
+sweep_chain point_chain(const vec3d& centre, double radius);
+/// Whether some point of the two chains' capsules comes within `gap`.
+bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap);
+
 /// The outcome of a certified check of one pair over an interval.
 struct verdict {
   bool contact = false;
@@ -83,8 +99,14 @@ class segment_planner {
   /// Where the body can be over its whole window (its bounding sphere
   /// swept, with the bound between samples).
   box sweep(const mover& m) const;
+  /// The body's pose in the segment's first (or next) key pose.
+  const rigidd& key_pose(std::size_t b, bool next) const { return (next ? next_poses_ : first_poses_)[b]; }
   /// The bounding sphere's box in the first (or the next) key pose.
   box still_box(std::size_t b, bool next) const;
+  /// The capsules around the body over its window (the same for every
+  /// start), or its sphere in its first (or next) key pose.
+  sweep_chain chain(const mover& m) const;
+  sweep_chain still_chain(std::size_t b, bool next) const;
   /// Certified over [f0, f1]: does the pair come closer than the clearance
   /// (outside its exemptions)?
   verdict certify(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1);
@@ -131,6 +153,7 @@ class segment_planner {
   double clearance_;
   const std::function<bool()>& cancelled_;
   std::vector<track> tracks_;
+  std::vector<rigidd> first_poses_, next_poses_;  // each body's, at fractions 0 and 1
   std::unordered_set<std::uint64_t> first_, next_;
   std::vector<std::pair<std::size_t, std::size_t>> first_list_, next_list_;
 };
