@@ -165,8 +165,7 @@ class free_planner {
   std::vector<std::vector<variant>> variants_;
   std::vector<std::size_t> variant_;  // each body's, as it is now
   // Every certified check made: planning again after an unplanning asks
-  // the same questions, and the answers do not change (a motion's check
-  // depends only on the two starts' difference).
+  // the same questions, and the answers do not change (see question).
   std::unordered_map<question, bool, question_hash> verdicts_;
   std::vector<status> state_;
   std::vector<std::vector<std::size_t>> blockers_;
@@ -227,12 +226,6 @@ std::vector<std::size_t> free_planner::blocking_order() {
   return out;
 }
 
-/// Whether body a with timing t keeps clear of the bodies planned so far
-/// (as planned), of those not freed (in their first key poses) and, while
-/// conservative_, of those not planned yet (in their first key poses, over
-/// its window); otherwise those are planned later, against it. With
-/// `blockers`, every body it meets is listed (else the first stops the
-/// check).
 /// The variant of body a with timing t (its start aside), registered on
 /// first sight with its chain.
 std::size_t free_planner::variant_of(std::size_t a, const body_timing& t) {

@@ -177,8 +177,12 @@ bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap) {
     if (!boxes_meet(lo, hi, b.lo, b.hi, gap)) continue;
     for (std::size_t j = 0; j < b.radius.size(); ++j) {
       capsule(b, j, r, s, lo2, hi2);
-      if (boxes_meet(lo, hi, lo2, hi2, gap) && segment_distance(p, q, r, s) < a.radius[i] + b.radius[j] + gap)
-        return true;
+      if (!boxes_meet(lo, hi, lo2, hi2, gap)) continue;
+      // Less a margin far above the distance's rounding: a pair left out
+      // here is never checked.
+      const double reach = a.radius[i] + b.radius[j] + gap;
+      const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(s) + reach);
+      if (segment_distance(p, q, r, s) < reach + margin) return true;
     }
   }
   return false;
