@@ -256,6 +256,9 @@ bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, st
   const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
   const double f1 = moving ? std::max(ma.end(), mb.end()) : later ? ma.end() : ma.end() + 1;
   const bool contact = sp_.certify(a, ma, b, mb, f0, f1).contact;
+  // At most about 200 MB of answers (1,000 boxes keep 1.2 million): past
+  // that the answers start again (only speed is lost).
+  if (verdicts_.size() >= (std::size_t(1) << 21)) verdicts_.clear();
   verdicts_.emplace(q, contact);
   return contact;
 }
