@@ -447,10 +447,11 @@ void free_planner::compact() {
 /// Prioritised planning in the blocking graph's order. A body that cannot
 /// move around those planned before it is tried once more before the first
 /// of them in its way; failing that, it stays in its first key pose, and
-/// the planned bodies that now meet it are planned again. For the first 4
-/// placements a body, planning again takes every body planned after the
-/// first one concerned (each body is planned only against those before it:
-/// the better schedule); after that, only the bodies concerned, so that a
+/// the planned bodies that now meet it are planned again. Until 4
+/// placements per body have been made in all, planning again takes every
+/// body planned after the first one concerned (each body is planned only
+/// against those before it: the better schedule); after that, only the
+/// bodies concerned, so that a
 /// scene that keeps asking for it (1,000 boxes flying through each other's
 /// places) still ends.
 void free_planner::run() {

@@ -19,7 +19,8 @@
 // is moved to its earliest start among all the others (last to end first).
 // Pairs are checked only where their sweeps (chains of capsules along the
 // pivots' paths) come within the clearance, and each check is kept: after
-// 4 placements a body, planning again takes only the bodies concerned.
+// 4 placements per body in all, planning again takes only the bodies
+// concerned.
 //
 // Certified, not sampled: over a time interval a body moves no point
 // farther than its offset's travel plus its pivot's arc length plus r
