@@ -100,7 +100,6 @@ class free_planner {
       : sp_(sp), ranks_(ranks), centre_(centre) {
     for (std::size_t b = 0; b < sp.size(); ++b) {
       movers_.push_back(sp.at_rest(b));
-      chains_.push_back(sp.still_chain(b, false));
     }
     state_.assign(sp.size(), waiting);
     variants_.resize(sp.size());
@@ -128,6 +127,8 @@ class free_planner {
   std::size_t variant_of(std::size_t a, const body_timing& t);
   bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b);
   void set_rest(std::size_t b);
+  /// The body's chain as it is now (planned: its sweep; else its first key pose).
+  const sweep_chain& chain(std::size_t b) const { return variants_[b][variant_[b]].chain; }
 
   /// A body's timing without its start (what its motion is), and the
   /// chain around it.
@@ -161,7 +162,6 @@ class free_planner {
   const std::vector<double>& ranks_;
   vec3d centre_;
   std::vector<mover> movers_;
-  std::vector<sweep_chain> chains_;  // each body's, as it is now (planned: its sweep; else its first key pose)
   std::vector<std::vector<variant>> variants_;
   std::vector<std::size_t> variant_;  // each body's, as it is now
   // Every certified check made: planning again after an unplanning asks
@@ -246,7 +246,7 @@ std::size_t free_planner::variant_of(std::size_t a, const body_timing& t) {
 bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b) {
   const bool later = state_[b] == waiting && sp_.moves(b);
   if (b == a || (later && !conservative_)) return false;
-  if (!chains_meet(variants_[a][va].chain, chains_[b], sp_.clearance())) return false;
+  if (!chains_meet(variants_[a][va].chain, chain(b), sp_.clearance())) return false;
   const bool moving = state_[b] == planned;
   const mover ma{&sp_.track_of(a), t};
   const mover& mb = movers_[b];
@@ -290,14 +290,12 @@ bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::si
 /// Body b back at rest in its first key pose.
 void free_planner::set_rest(std::size_t b) {
   movers_[b] = sp_.at_rest(b);
-  chains_[b] = sp_.still_chain(b, false);
   variant_[b] = variant_of(b, movers_[b].t);
 }
 
 void free_planner::accept(std::size_t a, const body_timing& t) {
   movers_[a] = mover{&sp_.track_of(a), t};
   variant_[a] = variant_of(a, t);
-  chains_[a] = variants_[a][variant_[a]].chain;
   state_[a] = planned;
   sequence_.push_back(a);
   makespan_ = std::max(makespan_, movers_[a].end());
@@ -498,7 +496,7 @@ void free_planner::run() {
     set_rest(a);
     replan([&](std::size_t b) {
       const mover& mb = movers_[b];
-      return chains_meet(chains_[b], chains_[a], sp_.clearance()) &&
+      return chains_meet(chain(b), chain(a), sp_.clearance()) &&
              sp_.certify(b, mb, a, movers_[a], mb.t.start, mb.end() + 1).contact;
     });
   }

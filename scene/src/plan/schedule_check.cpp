@@ -103,21 +103,6 @@ box segment_planner::still_box(std::size_t b, bool next) const {
   return x;
 }
 
-box segment_planner::sweep(const mover& m) const {
-  const std::size_t b = m.tr->b;
-  if (!m.t.freed || !m.tr->moves) return still_box(b, false);
-  const vec3d pivot = plan_.bodies()[b].pivot;
-  box x;
-  const int steps = 64;
-  for (int i = 0; i < steps; ++i) {
-    const double f0 = m.t.start + m.t.length * i / steps, f1 = m.t.start + m.t.length * (i + 1) / steps;
-    const double reach = shapes_.radius(b) + m.travel(f0, f1);
-    x.add(m.pose(f0).apply(pivot), reach);
-    x.add(m.pose(f1).apply(pivot), reach);
-  }
-  return x;
-}
-
 namespace {
 
 /// The least distance between segments [p0, p1] and [q0, q1] (Ericson,

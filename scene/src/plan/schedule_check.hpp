@@ -96,9 +96,6 @@ class segment_planner {
   std::size_t size() const { return tracks_.size(); }
   bool moves(std::size_t b) const { return tracks_[b].moves; }
   const track& track_of(std::size_t b) const { return tracks_[b]; }
-  /// Where the body can be over its whole window (its bounding sphere
-  /// swept, with the bound between samples).
-  box sweep(const mover& m) const;
   /// The body's pose in the segment's first (or next) key pose.
   const rigidd& key_pose(std::size_t b, bool next) const { return (next ? next_poses_ : first_poses_)[b]; }
   /// The bounding sphere's box in the first (or the next) key pose.
