@@ -117,6 +117,19 @@ def peg(folder, turn):
     return keys(folder, [[("block", wall, wf), ("peg", pv, pf)], [("block", wall, wf), ("peg", end, pf)]])
 
 
+def well(folder):
+    """A unit box at the bottom of a well (a cup 8 deep, its hole of radius
+    0.8: the box fits only unturned); END has it beside the rim, turned by
+    90 degrees about x. A slide of up to 4 times its radius leaves it deep in
+    the well: it must be drawn out all the way before it turns."""
+    wall, wf = tube(0.8, 8.0, thickness=0.5)
+    floor, ff = cuboid((-1.3, -1.3, -0.3), (1.3, 1.3, 0.0))
+    cup = (np.concatenate([wall, floor]), wf + [[i + len(wall) for i in t] for t in ff])
+    b, f = box((0, 0, 0.55))
+    end = moved(b, rotation((1, 0, 0), np.pi / 2), (4, 0, 8.5))
+    return keys(folder, [[("well", *cup), ("box", b, f)], [("well", *cup), ("box", end, f)]])
+
+
 def rings(folder):
     """Two interlocked rings pulled apart (no motion frees them)."""
     a, f = torus(1.0, 0.15)

@@ -1,5 +1,5 @@
 """--schedule end to end: tween_cli on scenes of parts that must wait for
-each other, leave along an axis, cannot be freed, or tunnel through a wall
+each other, leave along an axis (drawn out of a deep well first), cannot be freed, or tunnel through a wall
 between two frames. The frames it writes are checked independently: the
 boxes never rotate, so two of them overlap exactly when their bounding
 boxes do (numpy), and the rings and pegs are checked against START.
@@ -146,6 +146,25 @@ class leaving(schedule_case):
             d = frames[k][96:] - peg_start
             np.testing.assert_allclose(d, np.broadcast_to(d[0], d.shape), rtol=0, atol=1e-5)  # floats
             self.assertGreater(np.linalg.norm(d[0]), 0.01, "it has started to slide")
+        self.assert_keys_exact(keys, frames)
+
+    def test_box_deep_in_a_well_is_drawn_out_before_it_turns(self):
+        keys = self.scene(sc.well)
+        report, frames, _ = self.tween(keys, 41, "--schedule", "collision-free")
+        s = report["schedule"]
+        box = next(p for p in s["parts"] if p["name"] == "box")
+        self.assertTrue(box["lead_out"])
+        self.assertEqual(s["not_freed"], [])
+        self.assertEqual(s["contacts"], [])
+        self.assertGreater(s["together"]["contact_pairs"], 0, "turning on its way out, it cuts the wall")
+        # While any of it is below the rim (8 up), it is unturned in the
+        # hole (radius 0.8); and it gets above the rim before it goes.
+        wall = len(mf.read_obj(keys[0])[0]) - 8  # the box's 8 vertices come last
+        for f in frames:
+            b = f[wall:]
+            if b[:, 2].min() < 8.0:
+                self.assertLess(np.hypot(b[:, 0], b[:, 1]).max(), 0.8)
+        self.assertTrue(any(f[wall:, 2].min() >= 8.0 for f in frames))
         self.assert_keys_exact(keys, frames)
 
 

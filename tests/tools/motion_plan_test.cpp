@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <random>
+
+#include <posetween/scene/errors.hpp>
 
 #include "plan/motion_plan.hpp"
 #include "plan/part_groups.hpp"
@@ -387,4 +390,105 @@ TEST_CASE("schedule: capsules meet exactly when their segments come within the r
   }
   CHECK(near > 300);
   CHECK(far > 300);
+}
+
+TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside its box and out", "[stages][plan]") {
+  std::mt19937_64 g(32);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Chains of 1 to 16 capsules wandering over [-10, 10]^3 and, a fifth of
+  // them, out to 30 (past the grid's box: its border cells take them).
+  std::vector<sweep_chain> chains;
+  for (int c = 0; c < 300; ++c) {
+    const double reach = c % 5 == 0 ? 30 : 10;
+    vec3d p(u(g) * reach, u(g) * reach, u(g) * reach);
+    if (c % 7 == 0) {
+      chains.push_back(point_chain(p, 0.5 * (u(g) + 1.2)));
+      continue;
+    }
+    sweep_chain k;
+    k.at = {p};
+    const int n = 1 + int(g() % 16);
+    for (int i = 0; i < n; ++i) {
+      p += vec3d(u(g), u(g), u(g)) * 2.0;
+      k.at.push_back(p);
+      k.radius.push_back(0.3 * (u(g) + 1.2));
+    }
+    k.lo = k.hi = k.at[0];
+    for (int i = 0; i < n; ++i)
+      for (const vec3d& x : {k.at[i], k.at[i + 1]}) k.lo = glm::min(k.lo, x - vec3d(k.radius[i])), k.hi = glm::max(k.hi, x + vec3d(k.radius[i]));
+    chains.push_back(k);
+  }
+  box world;
+  world.add(vec3d(0), 10);
+  chain_grid grid(world, 0.4, chains.size());  // fine cells: a pair within the gap often spans two
+  for (std::size_t c = 0; c < chains.size(); ++c) grid.file(c, chains[c]);
+  // Filed again elsewhere: only the new place counts.
+  for (std::size_t c = 0; c < chains.size(); c += 3) {
+    for (vec3d& x : chains[c].at) x += vec3d(3, -2, 1);
+    chains[c].lo += vec3d(3, -2, 1), chains[c].hi += vec3d(3, -2, 1);
+    grid.file(c, chains[c]);
+  }
+  std::size_t meeting = 0, listed = 0;
+  for (std::size_t a = 0; a < chains.size(); ++a) {
+    const double gap = 0.1 * (a % 4);
+    const std::vector<std::size_t> near = grid.near(chains[a], gap);
+    CHECK(std::is_sorted(near.begin(), near.end()));
+    listed += near.size();
+    for (std::size_t b = 0; b < chains.size(); ++b) {
+      if (!chains_meet(chains[a], chains[b], gap)) continue;
+      ++meeting;
+      INFO("chain " << a << " meets chain " << b);
+      CHECK(std::binary_search(near.begin(), near.end(), b));
+    }
+  }
+  INFO(meeting << " meeting pairs, " << listed << " listed");
+  CHECK(meeting > 1000);
+  CHECK(listed * 10 < chains.size() * chains.size());  // a grid, not a list of everything (6,549 of 90,000)
+}
+
+TEST_CASE("schedule: closeness answers what apart does at both gaps, in one query", "[stages][plan]") {
+  // A unit box and a thin plate (a box 0.02 thick), far from the origin.
+  mesh start;
+  const vec3d base(3e4, -1e4, 2e4);
+  std::vector<part> parts(2);
+  std::vector<body> bodies(2);
+  const vec3d size[2] = {vec3d(1, 1, 1), vec3d(2, 2, 0.02)};
+  for (std::uint32_t b = 0; b < 2; ++b) {
+    const std::uint32_t first = std::uint32_t(start.positions.size());
+    for (int c = 0; c < 8; ++c)
+      start.positions.push_back(base + vec3d(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5) * size[b]);
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+      parts[b].faces.push_back(std::uint32_t(start.face_sizes.size()));
+      start.face_sizes.push_back(4);
+      for (const int k : q) start.face_indices.push_back(first + std::uint32_t(k));
+    }
+    for (std::uint32_t v = first; v < first + 8; ++v) parts[b].vertices.push_back(v), bodies[b].vertices.push_back(v);
+    bodies[b].parts = {b};
+    bodies[b].pivot = base;
+  }
+  std::optional<body_shapes> shapes;
+  try {
+    shapes.emplace(start, parts, bodies, 1e-9);
+  } catch (const usage_error&) {
+    WARN("this build has no FCL");
+    return;
+  }
+  std::mt19937_64 g(33);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int seen[3] = {0, 0, 0};
+  for (int trial = 0; trial < 4000; ++trial) {
+    const rigidd ya = rigidd::about(quatd::from_axis_angle({u(g), u(g), u(g)}, 3 * u(g)), base);
+    rigidd yb = rigidd::about(quatd::from_axis_angle({u(g), u(g), u(g)}, 3 * u(g)), base);
+    yb.translation += vec3d(u(g), u(g), u(g)) * 1.6;
+    const double loose = 0.4 * (u(g) + 1), tight = trial % 5 == 0 ? loose * 1.5 : loose * (u(g) + 1) / 4;
+    const int want = shapes->apart(0, ya, 1, yb, loose) ? 0 : shapes->apart(0, ya, 1, yb, tight) ? 1 : 2;
+    const int got = shapes->closeness(0, ya, 1, yb, loose, tight);
+    INFO("trial " << trial << ": loose " << loose << ", tight " << tight);
+    CHECK(got == want);
+    ++seen[want];
+  }
+  CHECK(seen[0] > 200);
+  CHECK(seen[1] > 200);
+  CHECK(seen[2] > 200);
 }

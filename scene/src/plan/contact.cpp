@@ -1,6 +1,7 @@
 #include "plan/contact.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "plan/motion_plan.hpp"
@@ -22,6 +23,10 @@ bool body_shapes::apart(std::size_t, const posetween::rigidd&, std::size_t, cons
   return true;
 }
 double body_shapes::distance(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&) const {
+  return 0;
+}
+int body_shapes::closeness(std::size_t, const posetween::rigidd&, std::size_t, const posetween::rigidd&, double,
+                           double) const {
   return 0;
 }
 
@@ -47,20 +52,30 @@ fcl::Transform3d to_fcl(const posetween::rigidd& x, const vec3d& pivot) {
   return t;
 }
 
-/// Whether some triangle of m1 comes closer than `gap` to one of m2 (tf:
-/// m2's frame in m1's): depth first over pairs of bounding volumes, the
-/// nearer child first, pruning every pair whose volumes are `gap` apart.
-bool closer_than(const model& m1, const model& m2, const fcl::Transform3d& tf, double gap) {
+/// How close m1 and m2 come (tf: m2's frame in m1's): 0 if no two of their
+/// triangles are closer than `loose`, 2 if two are closer than `tight`, 1
+/// otherwise (0 where no pair is closer than `loose`, whatever `tight`
+/// is). Depth first over pairs of bounding volumes, the nearer child
+/// first, pruning every pair whose volumes are the gap apart; the gap is
+/// `loose` until a pair of triangles closer than it is found, then `tight`
+/// (one pass where two queries would walk the same volumes twice).
+int models_closeness(const model& m1, const model& m2, const fcl::Transform3d& tf, double loose, double tight) {
   const fcl::Matrix3d& r = tf.linear();
   const fcl::Vector3d t = tf.translation();
-  const auto apart = [&](int i, int j) { return fcl::distance(r, t, m1.getBV(i).bv, m2.getBV(j).bv) >= gap; };
-  if (apart(0, 0)) return false;
-  std::vector<std::pair<int, int>> stack{{0, 0}};
+  const auto bv_distance = [&](int i, int j) { return fcl::distance(r, t, m1.getBV(i).bv, m2.getBV(j).bv); };
+  double gap = loose;
+  int found = 0;
+  struct entry {
+    int i, j;
+    double d;
+  };
+  std::vector<entry> stack{{0, 0, bv_distance(0, 0)}};
   while (!stack.empty()) {
-    const auto [i, j] = stack.back();
+    const entry e = stack.back();
     stack.pop_back();
-    const auto& n1 = m1.getBV(i);
-    const auto& n2 = m2.getBV(j);
+    if (e.d >= gap) continue;
+    const auto& n1 = m1.getBV(e.i);
+    const auto& n2 = m2.getBV(e.j);
     if (n1.isLeaf() && n2.isLeaf()) {
       const fcl::Triangle& a = m1.tri_indices[n1.primitiveId()];
       const fcl::Triangle& b = m2.tri_indices[n2.primitiveId()];
@@ -68,23 +83,19 @@ bool closer_than(const model& m1, const model& m2, const fcl::Transform3d& tf, d
       const double d = fcl::detail::TriangleDistance<double>::triDistance(
           m1.vertices[a[0]], m1.vertices[a[1]], m1.vertices[a[2]], m2.vertices[b[0]], m2.vertices[b[1]],
           m2.vertices[b[2]], r, t, p, q);
-      if (d < gap) return true;
+      if (d >= gap) continue;
+      if (d < tight) return 2;
+      found = 1, gap = tight;
       continue;
     }
     const bool split_first = n2.isLeaf() || (!n1.isLeaf() && n1.bv.size() > n2.bv.size());
-    const std::pair<int, int> c0 = split_first ? std::make_pair(n1.leftChild(), j) : std::make_pair(i, n2.leftChild());
-    const std::pair<int, int> c1 = split_first ? std::make_pair(n1.rightChild(), j) : std::make_pair(i, n2.rightChild());
-    const double d0 = fcl::distance(r, t, m1.getBV(c0.first).bv, m2.getBV(c0.second).bv);
-    const double d1 = fcl::distance(r, t, m1.getBV(c1.first).bv, m2.getBV(c1.second).bv);
-    if (d0 <= d1) {
-      if (d1 < gap) stack.push_back(c1);
-      if (d0 < gap) stack.push_back(c0);
-    } else {
-      if (d0 < gap) stack.push_back(c0);
-      if (d1 < gap) stack.push_back(c1);
-    }
+    const entry c0 = split_first ? entry{n1.leftChild(), e.j, 0} : entry{e.i, n2.leftChild(), 0};
+    const entry c1 = split_first ? entry{n1.rightChild(), e.j, 0} : entry{e.i, n2.rightChild(), 0};
+    const entry near0{c0.i, c0.j, bv_distance(c0.i, c0.j)}, near1{c1.i, c1.j, bv_distance(c1.i, c1.j)};
+    for (const entry& c : near0.d <= near1.d ? std::array<entry, 2>{near1, near0} : std::array<entry, 2>{near0, near1})
+      if (c.d < gap) stack.push_back(c);
   }
-  return false;
+  return found;
 }
 
 }  // namespace
@@ -137,6 +148,7 @@ body_shapes::body_shapes(const mesh& start, const std::vector<part>& parts, cons
     impl_->models.push_back(std::move(m));
     pivot_.push_back(b.pivot);
     radius_.push_back(r);
+    anchor_.push_back(b.pivot + vec3d(points.front().x(), points.front().y(), points.front().z()));
   }
 }
 
@@ -148,7 +160,20 @@ bool body_shapes::apart(std::size_t a, const posetween::rigidd& xa, std::size_t 
   if (spheres >= gap) return true;
   ++queries_;
   const fcl::Transform3d tf = to_fcl(xa, pivot_[a]).inverse(Eigen::Isometry) * to_fcl(xb, pivot_[b]);
-  return !closer_than(*impl_->models[a], *impl_->models[b], tf, gap);
+  return models_closeness(*impl_->models[a], *impl_->models[b], tf, gap, gap) == 0;
+}
+
+int body_shapes::closeness(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb,
+                           double loose, double tight) const {
+  const double spheres = glm::length(xa.apply(pivot_[a]) - xb.apply(pivot_[b])) - radius_[a] - radius_[b];
+  if (spheres >= loose) return 0;
+  // Closer than loose for sure (two of their vertices are) but not closer
+  // than tight (their spheres are not): no query needed, and a long
+  // interval's halving asks this at every level above the one that decides.
+  if (spheres >= tight && glm::length(xa.apply(anchor_[a]) - xb.apply(anchor_[b])) < loose) return 1;
+  ++queries_;
+  const fcl::Transform3d tf = to_fcl(xa, pivot_[a]).inverse(Eigen::Isometry) * to_fcl(xb, pivot_[b]);
+  return models_closeness(*impl_->models[a], *impl_->models[b], tf, loose, tight);
 }
 
 double body_shapes::distance(std::size_t a, const posetween::rigidd& xa, std::size_t b,

@@ -38,6 +38,11 @@ class body_shapes {
   /// apart (false: some pair of their triangles is closer). Faster than
   /// distance: it stops at the first pair found closer.
   bool apart(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb, double gap) const;
+  /// 0 if bodies a and b in the poses xa and xb are at least `loose`
+  /// apart, else 2 if some pair of their triangles is closer than `tight`,
+  /// else 1: the answers of apart(loose) and apart(tight) in one query.
+  int closeness(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb, double loose,
+                double tight) const;
   /// The number of mesh queries made so far.
   std::size_t queries() const { return queries_; }
 
@@ -46,6 +51,7 @@ class body_shapes {
   std::unique_ptr<impl> impl_;
   std::vector<vec3d> pivot_;
   std::vector<double> radius_;
+  std::vector<vec3d> anchor_;  // one vertex of each body's model (START)
   double abs_err_ = 0;
   mutable std::size_t queries_ = 0;
 };

@@ -93,18 +93,41 @@ std::vector<std::size_t> ranked(const std::vector<std::size_t>& bodies, const st
 /// A body kept in its next key pose over [0, 1] (for the blocking graph).
 mover at_next_pose(const segment_planner& sp, std::size_t b) { return mover{&sp.track_of(b), body_timing{-2, 1}}; }
 
+/// The box around every body's bounding sphere in both key poses.
+box world(const segment_planner& sp) {
+  box all;
+  for (std::size_t b = 0; b < sp.size(); ++b)
+    for (const bool next : {false, true}) {
+      const box x = sp.still_box(b, next);
+      all.add(x.lo, 0), all.add(x.hi, 0);
+    }
+  return all;
+}
+
+/// Cells four mean radii wide.
+double cell_size(const segment_planner& sp) {
+  double sum = 0;
+  for (std::size_t b = 0; b < sp.size(); ++b) sum += sp.radius(b);
+  return sp.size() ? 4 * sum / double(sp.size()) : 1;
+}
+
 /// The plan of one segment's collision-free schedule.
 class free_planner {
  public:
   free_planner(segment_planner& sp, const std::vector<double>& ranks, const vec3d& centre)
-      : sp_(sp), ranks_(ranks), centre_(centre) {
-    for (std::size_t b = 0; b < sp.size(); ++b) {
-      movers_.push_back(sp.at_rest(b));
-    }
+      : sp_(sp), ranks_(ranks), centre_(centre), grid_(world(sp), cell_size(sp), sp.size()) {
+    for (std::size_t b = 0; b < sp.size(); ++b) movers_.push_back(sp.at_rest(b));
     state_.assign(sp.size(), waiting);
     variants_.resize(sp.size());
     variant_.assign(sp.size(), 0);
-    for (std::size_t b = 0; b < sp.size(); ++b) variant_of(b, sp.at_rest(b).t);
+    for (std::size_t b = 0; b < sp.size(); ++b) {
+      variant_of(b, sp.at_rest(b).t);
+      for (const bool next : {false, true}) {
+        still_[next].push_back(sp.still_box(b, next));
+        scene_[next].add(still_[next].back().lo, 0), scene_[next].add(still_[next].back().hi, 0);
+      }
+      grid_.file(b, chain(b));
+    }
   }
   /// Plans every moving body; the movers in units of one window.
   void run();
@@ -121,11 +144,13 @@ class free_planner {
   bool place(std::size_t a, body_timing t);
   bool place_led(std::size_t a);
   bool clear_at(std::size_t a, const vec3d& slide, bool next) const;
+  double exit_slide(std::size_t a, const vec3d& u, bool next) const;
   void accept(std::size_t a, const body_timing& t);
   void unplan(const std::vector<char>& out, std::deque<std::size_t>& queue);
   void compact();
   std::size_t variant_of(std::size_t a, const body_timing& t);
-  bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b);
+  bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b, bool chains_known = false);
+  const std::vector<std::size_t>& chains_meeting(std::size_t a, std::size_t va);
   void set_rest(std::size_t b);
   /// The body's chain as it is now (planned: its sweep; else its first key pose).
   const sweep_chain& chain(std::size_t b) const { return variants_[b][variant_[b]].chain; }
@@ -162,6 +187,14 @@ class free_planner {
   const std::vector<double>& ranks_;
   vec3d centre_;
   std::vector<mover> movers_;
+  std::vector<box> still_[2];  // each body's bounding sphere's box in the first and in the next key pose
+  box scene_[2];               // around all of them
+  chain_grid grid_;          // every body's chain as it is now
+  std::size_t changes_ = 0;  // how many times a body's chain has changed
+  struct {
+    std::size_t a, va, changes;
+    std::vector<std::size_t> bodies;
+  } meeting_{std::size_t(-1), 0, 0, {}};  // the last chains_meeting
   std::vector<std::vector<variant>> variants_;
   std::vector<std::size_t> variant_;  // each body's, as it is now
   // Every certified check made: planning again after an unplanning asks
@@ -243,10 +276,10 @@ std::size_t free_planner::variant_of(std::size_t a, const body_timing& t) {
 
 /// Whether body a (variant va, timing t) meets body b as b is now, over
 /// the time that matters (certified; answers kept).
-bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b) {
+bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b, bool chains_known) {
   const bool later = state_[b] == waiting && sp_.moves(b);
   if (b == a || (later && !conservative_)) return false;
-  if (!chains_meet(variants_[a][va].chain, chain(b), sp_.clearance())) return false;
+  if (!chains_known && !chains_meet(variants_[a][va].chain, chain(b), sp_.clearance())) return false;
   const bool moving = state_[b] == planned;
   const mover ma{&sp_.track_of(a), t};
   const mover& mb = movers_[b];
@@ -263,6 +296,16 @@ bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, st
   return contact;
 }
 
+/// The bodies (ascending) whose chains as they are now meet variant va of
+/// body a's (kept while no body changes: a start's scan asks it each time).
+const std::vector<std::size_t>& free_planner::chains_meeting(std::size_t a, std::size_t va) {
+  if (meeting_.a == a && meeting_.va == va && meeting_.changes == changes_) return meeting_.bodies;
+  meeting_ = {a, va, changes_, {}};
+  for (const std::size_t b : grid_.near(variants_[a][va].chain, sp_.clearance()))
+    if (b != a && chains_meet(variants_[a][va].chain, chain(b), sp_.clearance())) meeting_.bodies.push_back(b);
+  return meeting_.bodies;
+}
+
 /// Whether body a with timing t keeps clear of the bodies planned so far
 /// (as planned), of those not freed (in their first key poses) and, while
 /// conservative_, of those not planned yet (in their first key poses, over
@@ -275,8 +318,8 @@ bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::si
   // mostly fails on the same body as the one before it.
   if (!blockers && last_ < sp_.size() && last_of_ == a && meets(a, va, t, last_)) return false;
   bool ok = true;
-  for (std::size_t b = 0; b < sp_.size(); ++b) {
-    if ((!blockers && last_of_ == a && b == last_) || !meets(a, va, t, b)) continue;
+  for (const std::size_t b : chains_meeting(a, va)) {
+    if ((!blockers && last_of_ == a && b == last_) || !meets(a, va, t, b, true)) continue;
     ok = false;
     if (!blockers) {
       last_ = b, last_of_ = a;
@@ -291,11 +334,15 @@ bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::si
 void free_planner::set_rest(std::size_t b) {
   movers_[b] = sp_.at_rest(b);
   variant_[b] = variant_of(b, movers_[b].t);
+  grid_.file(b, chain(b));
+  ++changes_;
 }
 
 void free_planner::accept(std::size_t a, const body_timing& t) {
   movers_[a] = mover{&sp_.track_of(a), t};
   variant_[a] = variant_of(a, t);
+  grid_.file(a, chain(a));
+  ++changes_;
   state_[a] = planned;
   sequence_.push_back(a);
   makespan_ = std::max(makespan_, movers_[a].end());
@@ -348,10 +395,26 @@ bool free_planner::clear_at(std::size_t a, const vec3d& slide, bool next) const 
   here.add(x.apply(ta.plan->bodies()[a].pivot) + slide, sp_.radius(a) + sp_.clearance());
   x.translation += slide;
   for (std::size_t b = 0; b < sp_.size(); ++b) {
-    if (b == a || !here.meets(sp_.still_box(b, next))) continue;
+    if (b == a || !here.meets(still_[next][b])) continue;
     if (!sp_.apart(a, x, b, sp_.key_pose(b, next), sp_.clearance())) return false;
   }
   return true;
+}
+
+/// How far body a must slide along the unit direction u from its first
+/// (or next) key pose for its bounding sphere to leave the box around every
+/// body's there, by the clearance (how a part is drawn out of an assembly
+/// before it flies).
+double free_planner::exit_slide(std::size_t a, const vec3d& u, bool next) const {
+  const vec3d c = sp_.key_pose(a, next).apply(sp_.track_of(a).plan->bodies()[a].pivot);
+  const box& all = scene_[next ? 1 : 0];
+  const double r = sp_.radius(a) + sp_.clearance();
+  double slide = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (u[i] > 1e-9) slide = std::min(slide, (all.hi[i] + r - c[i]) / u[i]);
+    if (u[i] < -1e-9) slide = std::min(slide, (all.lo[i] - r - c[i]) / u[i]);
+  }
+  return slide;
 }
 
 /// Body a with a straight lead-out, a lead-in, or both (the lead-in is the
@@ -359,7 +422,9 @@ bool free_planner::clear_at(std::size_t a, const vec3d& slide, bool next) const 
 /// same way), each over a quarter of its window: of the directions away
 /// from the scene's centre, along its travel or against it and along the
 /// axes, each with its shortest slide that fits (1, 2 or 4 times the
-/// body's radius), the one that lets it start first.
+/// body's radius), the one that lets it start first; failing all of those,
+/// the first that fits of the same directions with the slide that takes it
+/// out of the box around every body (a box at the bottom of a deep well).
 bool free_planner::place_led(std::size_t a) {
   const track& ta = sp_.track_of(a);
   const vec3d pivot = ta.plan->bodies()[a].pivot;
@@ -375,21 +440,33 @@ bool free_planner::place_led(std::size_t a) {
   }
   const posetween::quatd turn = x1.rotation * x0.rotation.conjugate();
   std::optional<body_timing> best;
-  for (const int kind : {0, 1, 2})  // out, in, both: each direction's shortest slide that fits
+  // Whether the lead of `kind` (0 out, 1 in, 2 both) sliding by `slide`
+  // along d fits at some start (and then it is kept if it starts first).
+  const auto lead = [&](int kind, const vec3d& d, double slide) {
+    const vec3d out = d * slide, in = turn.rotate(out);
+    if ((kind != 1 && !clear_at(a, out, false)) || (kind != 0 && !clear_at(a, in, true))) return false;
+    body_timing t;
+    if (kind != 1) t.lead_out = out, t.out_share = 0.25;
+    if (kind != 0) t.lead_in = in, t.in_share = 0.25;
+    const std::optional<double> s = earliest(a, t, best ? best->start : std::numeric_limits<double>::infinity());
+    if (!s) return false;
+    t.start = *s;
+    if (!best || t.start < best->start) best = t;
+    return true;
+  };
+  for (const int kind : {0, 1, 2})  // each direction's shortest slide that fits
     for (const vec3d& d : dirs)
-      for (const double k : {1.0, 2.0, 4.0}) {
-        if (best && best->start == 0) break;  // nothing starts earlier
-        const vec3d out = d * (k * sp_.radius(a)), in = turn.rotate(out);
-        if ((kind != 1 && !clear_at(a, out, false)) || (kind != 0 && !clear_at(a, in, true))) continue;
-        body_timing t;
-        if (kind != 1) t.lead_out = out, t.out_share = 0.25;
-        if (kind != 0) t.lead_in = in, t.in_share = 0.25;
-        const std::optional<double> s = earliest(a, t, best ? best->start : std::numeric_limits<double>::infinity());
-        if (!s) continue;
-        t.start = *s;
-        if (!best || t.start < best->start) best = t;
-        break;
-      }
+      for (const double k : {1.0, 2.0, 4.0})
+        if ((best && best->start == 0) || lead(kind, d, k * sp_.radius(a))) break;  // nothing starts earlier
+  // Failing those, out of the box around every body (the lead-out's from
+  // the first key poses', the lead-in's from the next ones'): how a part
+  // is drawn out of an assembly before it flies.
+  for (const int kind : {0, 1, 2})
+    for (const vec3d& d : dirs) {
+      if (best) break;
+      const double slide = exit_slide(a, kind == 1 ? turn.rotate(d) : d, kind == 1);
+      if (slide > 4 * sp_.radius(a) && std::isfinite(slide)) lead(kind, d, slide);
+    }
   if (!best) return false;
   accept(a, *best);
   return true;

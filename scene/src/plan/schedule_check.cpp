@@ -173,6 +173,57 @@ bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap) {
   return false;
 }
 
+chain_grid::chain_grid(const box& world, double cell, std::size_t count)
+    : origin_(world.lo), filed_(count), seen_(count, 0) {
+  const vec3d size = glm::max(world.hi - world.lo, vec3d(0));
+  cell_ = std::max({cell, size.x / 64, size.y / 64, size.z / 64, 1e-300});
+  for (int k = 0; k < 3; ++k) side_[k] = std::max(1, std::min(64, int(std::ceil(size[k] / cell_))));
+  cells_.resize(std::size_t(side_[0]) * std::size_t(side_[1]) * std::size_t(side_[2]));
+}
+
+/// Calls f with each cell that a capsule of c, widened by gap, covers
+/// (a cell more than once where capsules share it).
+template <class F>
+void chain_grid::cells(const sweep_chain& c, double gap, const F& f) const {
+  vec3d p, q, lo, hi;
+  const auto index = [&](double x, int k) {
+    const double i = std::floor((x - origin_[k]) / cell_);
+    return i < 0 ? 0 : i >= side_[k] - 1 ? side_[k] - 1 : int(i);  // NaN to the last cell
+  };
+  for (std::size_t i = 0; i < c.radius.size(); ++i) {
+    capsule(c, i, p, q, lo, hi);
+    int a[3], b[3];
+    for (int k = 0; k < 3; ++k) a[k] = index(lo[k] - gap, k), b[k] = index(hi[k] + gap, k);
+    for (int x = a[0]; x <= b[0]; ++x)
+      for (int y = a[1]; y <= b[1]; ++y)
+        for (int z = a[2]; z <= b[2]; ++z) f((std::size_t(x) * side_[1] + std::size_t(y)) * side_[2] + std::size_t(z));
+  }
+}
+
+void chain_grid::file(std::size_t id, const sweep_chain& c) {
+  for (const std::size_t k : filed_[id]) {
+    auto& ids = cells_[k];
+    ids.erase(std::find(ids.begin(), ids.end(), id));
+  }
+  filed_[id].clear();
+  cells(c, 0, [&](std::size_t k) {
+    if (!cells_[k].empty() && cells_[k].back() == id) return;  // filed here by an earlier capsule
+    cells_[k].push_back(id);
+    filed_[id].push_back(k);
+  });
+}
+
+const std::vector<std::size_t>& chain_grid::near(const sweep_chain& c, double gap) {
+  ++query_;
+  out_.clear();
+  cells(c, gap, [&](std::size_t k) {
+    for (const std::size_t id : cells_[k])
+      if (seen_[id] != query_) seen_[id] = query_, out_.push_back(id);
+  });
+  std::sort(out_.begin(), out_.end());
+  return out_;
+}
+
 sweep_chain segment_planner::chain(const mover& m) const {
   const std::size_t b = m.tr->b;
   if (!m.t.freed || !m.tr->moves) return still_chain(b, false);
@@ -245,11 +296,12 @@ verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, co
     const double reach =
         std::max(ma.travel(lo, mid), ma.travel(mid, hi)) + std::max(mb.travel(lo, mid), mb.travel(mid, hi));
     const rigidd xa = ma.pose(mid), xb = mb.pose(mid);
-    if (shapes_.apart(a, xa, b, xb, reach + clearance_ / 2)) {
+    const int close = shapes_.closeness(a, xa, b, xb, reach + clearance_ / 2, clearance_);
+    if (close == 0) {
       intervals += record ? 1 : 0;
       continue;
     }
-    if (!shapes_.apart(a, xa, b, xb, clearance_) || hi - lo < 1e-9) return {true, mid};
+    if (close == 2 || hi - lo < 1e-9) return {true, mid};
     if (cancelled_ && cancelled_()) throw interrupted_error("interrupted");
     stack.emplace_back(mid, hi);
     stack.emplace_back(lo, mid);

@@ -81,6 +81,33 @@ sweep_chain point_chain(const vec3d& centre, double radius);
 /// Whether some point of the two chains' capsules comes within `gap`.
 bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap);
 
+/// Chains filed by the cells of a uniform grid that their capsules' boxes
+/// cover (cells outside the grid's box are its border cells), to find the
+/// chains that may meet one without asking every other.
+class chain_grid {
+ public:
+  /// A grid over `world` with cells about `cell` wide (at most 64 a side),
+  /// for chains numbered 0 to count - 1.
+  chain_grid(const box& world, double cell, std::size_t count);
+  /// Files chain `id` (in place of what was filed for it).
+  void file(std::size_t id, const sweep_chain& c);
+  /// Every id (ascending) whose chain may come within `gap` of c: each
+  /// one for which chains_meet can hold, and others.
+  const std::vector<std::size_t>& near(const sweep_chain& c, double gap);
+
+ private:
+  template <class F>
+  void cells(const sweep_chain& c, double gap, const F& f) const;
+  vec3d origin_;
+  double cell_;
+  int side_[3];
+  std::vector<std::vector<std::size_t>> cells_;   // the ids filed in each cell
+  std::vector<std::vector<std::size_t>> filed_;   // the cells each id is filed in
+  std::vector<std::size_t> seen_;                 // the last query that listed each id
+  std::size_t query_ = 0;
+  std::vector<std::size_t> out_;
+};
+
 /// The outcome of a certified check of one pair over an interval.
 struct verdict {
   bool contact = false;
