@@ -395,7 +395,7 @@ TEST_CASE("schedule: capsules meet exactly when their segments come within the r
 TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside its box and out", "[stages][plan]") {
   std::mt19937_64 g(32);
   std::uniform_real_distribution<double> u(-1, 1);
-  // Chains of 1 to 16 capsules wandering over [-10, 10]^3 and, a fifth of
+  // Chains of 1 to 40 capsules wandering over [-10, 10]^3 and, a fifth of
   // them, out to 30 (past the grid's box: its border cells take them).
   std::vector<sweep_chain> chains;
   for (int c = 0; c < 300; ++c) {
@@ -407,7 +407,7 @@ TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside 
     }
     sweep_chain k;
     k.at = {p};
-    const int n = 1 + int(g() % 16);
+    const int n = 1 + int(g() % 40);  // past 32 too: chains_meet takes those in pieces
     for (int i = 0; i < n; ++i) {
       p += vec3d(u(g), u(g), u(g)) * 2.0;
       k.at.push_back(p);
@@ -435,7 +435,19 @@ TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside 
     CHECK(std::is_sorted(near.begin(), near.end()));
     listed += near.size();
     for (std::size_t b = 0; b < chains.size(); ++b) {
-      if (!chains_meet(chains[a], chains[b], gap)) continue;
+      const bool meet = chains_meet(chains[a], chains[b], gap);
+      if (a < 40) {  // two chains meet where two of their capsules do
+        bool any = false;
+        for (std::size_t i = 0; i < chains[a].radius.size(); ++i)
+          for (std::size_t j = 0; j < chains[b].radius.size(); ++j) {
+            const auto piece = [](const sweep_chain& c, std::size_t k) {
+              return c.at.size() > 1 ? one_capsule(c.at[k], c.at[k + 1], c.radius[k]) : c;
+            };
+            any = any || chains_meet(piece(chains[a], i), piece(chains[b], j), gap);
+          }
+        CHECK(meet == any);
+      }
+      if (!meet) continue;
       ++meeting;
       INFO("chain " << a << " meets chain " << b);
       CHECK(std::binary_search(near.begin(), near.end(), b));

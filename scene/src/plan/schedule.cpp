@@ -119,6 +119,7 @@ class free_planner {
     for (std::size_t b = 0; b < sp.size(); ++b) movers_.push_back(sp.at_rest(b));
     state_.assign(sp.size(), waiting);
     variants_.resize(sp.size());
+    stopped_by_.resize(sp.size());
     variant_.assign(sp.size(), 0);
     for (std::size_t b = 0; b < sp.size(); ++b) {
       variant_of(b, sp.at_rest(b).t);
@@ -149,7 +150,7 @@ class free_planner {
   void unplan(const std::vector<char>& out, std::deque<std::size_t>& queue);
   void compact();
   std::size_t variant_of(std::size_t a, const body_timing& t);
-  bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b, bool chains_known = false);
+  bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b);
   const std::vector<std::size_t>& chains_meeting(std::size_t a, std::size_t va);
   void set_rest(std::size_t b);
   /// The body's chain as it is now (planned: its sweep; else its first key pose).
@@ -205,7 +206,7 @@ class free_planner {
   std::vector<std::size_t> sequence_;  // the planned bodies, in the order planned
   double makespan_ = 0;
   bool conservative_ = true;  // fits() keeps clear of the bodies not yet planned, in their first key poses
-  std::size_t last_ = std::size_t(-1), last_of_ = std::size_t(-1);  // the body that stopped fits(last_of_, ...)
+  std::vector<std::vector<std::size_t>> stopped_by_;  // per body, the last (up to 8) that stopped a fits() of it
 };
 
 /// The blocking graph's topological order: a's own motion meeting b in its
@@ -275,11 +276,10 @@ std::size_t free_planner::variant_of(std::size_t a, const body_timing& t) {
 }
 
 /// Whether body a (variant va, timing t) meets body b as b is now, over
-/// the time that matters (certified; answers kept).
-bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b, bool chains_known) {
+/// the time that matters (certified; answers kept); their chains meet.
+bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b) {
   const bool later = state_[b] == waiting && sp_.moves(b);
   if (b == a || (later && !conservative_)) return false;
-  if (!chains_known && !chains_meet(variants_[a][va].chain, chain(b), sp_.clearance())) return false;
   const bool moving = state_[b] == planned;
   const mover ma{&sp_.track_of(a), t};
   const mover& mb = movers_[b];
@@ -314,16 +314,26 @@ const std::vector<std::size_t>& free_planner::chains_meeting(std::size_t a, std:
 /// check).
 bool free_planner::fits(std::size_t a, const body_timing& t, std::vector<std::size_t>* blockers) {
   const std::size_t va = variant_of(a, t);
-  // The body that stopped the last check of a, first: a start that fails
-  // mostly fails on the same body as the one before it.
-  if (!blockers && last_ < sp_.size() && last_of_ == a && meets(a, va, t, last_)) return false;
+  // The bodies that stopped the last checks of a, first (the latest
+  // first): a start that fails mostly fails on a body that stopped one
+  // before it, and proving the others clear first is most of the work.
+  std::vector<std::size_t>& recent = stopped_by_[a];
+  const auto stopped = [&](std::size_t i) {
+    std::rotate(recent.begin(), recent.begin() + std::ptrdiff_t(i), recent.begin() + std::ptrdiff_t(i) + 1);
+    return false;
+  };
+  for (std::size_t i = 0; !blockers && i < recent.size(); ++i)
+    if (chains_meet(variants_[a][va].chain, chain(recent[i]), sp_.clearance()) && meets(a, va, t, recent[i]))
+      return stopped(i);
   bool ok = true;
   for (const std::size_t b : chains_meeting(a, va)) {
-    if ((!blockers && last_of_ == a && b == last_) || !meets(a, va, t, b, true)) continue;
+    if ((!blockers && std::find(recent.begin(), recent.end(), b) != recent.end()) || !meets(a, va, t, b))
+      continue;
     ok = false;
     if (!blockers) {
-      last_ = b, last_of_ = a;
-      return false;
+      if (recent.size() < 8) recent.push_back(b);
+      else recent.back() = b;
+      return stopped(recent.size() - 1);
     }
     blockers->push_back(b);
   }
