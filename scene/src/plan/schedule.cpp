@@ -5,6 +5,7 @@
 #include <deque>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -120,6 +121,7 @@ class free_planner {
     state_.assign(sp.size(), waiting);
     variants_.resize(sp.size());
     stopped_by_.resize(sp.size());
+    meeting_.resize(sp.size());
     variant_.assign(sp.size(), 0);
     for (std::size_t b = 0; b < sp.size(); ++b) {
       variant_of(b, sp.at_rest(b).t);
@@ -191,11 +193,13 @@ class free_planner {
   std::vector<box> still_[2];  // each body's bounding sphere's box in the first and in the next key pose
   box scene_[2];               // around all of them
   chain_grid grid_;          // every body's chain as it is now
-  std::size_t changes_ = 0;  // how many times a body's chain has changed
-  struct {
-    std::size_t a, va, changes;
+  std::vector<std::size_t> changed_;  // the bodies whose chains changed, in turn
+  /// chains_meeting(a, va) as it was once the first `changes` of changed_ were made.
+  struct meeting {
+    std::size_t changes;
     std::vector<std::size_t> bodies;
-  } meeting_{std::size_t(-1), 0, 0, {}};  // the last chains_meeting
+  };
+  std::vector<std::unordered_map<std::size_t, meeting>> meeting_;  // per body, per variant
   std::vector<std::vector<variant>> variants_;
   std::vector<std::size_t> variant_;  // each body's, as it is now
   // Every certified check made: planning again after an unplanning asks
@@ -297,13 +301,30 @@ bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, st
 }
 
 /// The bodies (ascending) whose chains as they are now meet variant va of
-/// body a's (kept while no body changes: a start's scan asks it each time).
+/// body a's. Kept per variant: asked again, only the bodies changed since
+/// are looked at again (a start's scan asks it each time, and planning a
+/// body again asks for the same variants).
 const std::vector<std::size_t>& free_planner::chains_meeting(std::size_t a, std::size_t va) {
-  if (meeting_.a == a && meeting_.va == va && meeting_.changes == changes_) return meeting_.bodies;
-  meeting_ = {a, va, changes_, {}};
-  for (const std::size_t b : grid_.near(variants_[a][va].chain, sp_.clearance()))
-    if (b != a && chains_meet(variants_[a][va].chain, chain(b), sp_.clearance())) meeting_.bodies.push_back(b);
-  return meeting_.bodies;
+  const sweep_chain& mine = variants_[a][va].chain;
+  const auto found = meeting_[a].find(va);
+  if (found == meeting_[a].end() || changed_.size() - found->second.changes > sp_.size() / 4) {
+    meeting& m = meeting_[a][va];
+    m = {changed_.size(), {}};
+    for (const std::size_t b : grid_.near(mine, sp_.clearance()))
+      if (b != a && chains_meet(mine, chain(b), sp_.clearance())) m.bodies.push_back(b);
+    return m.bodies;
+  }
+  meeting& m = found->second;
+  if (m.changes == changed_.size()) return m.bodies;
+  std::vector<std::size_t> again(changed_.begin() + std::ptrdiff_t(m.changes), changed_.end());
+  std::sort(again.begin(), again.end());
+  again.erase(std::unique(again.begin(), again.end()), again.end());
+  std::vector<std::size_t> kept;
+  std::set_difference(m.bodies.begin(), m.bodies.end(), again.begin(), again.end(), std::back_inserter(kept));
+  for (const std::size_t b : again)
+    if (b != a && chains_meet(mine, chain(b), sp_.clearance())) kept.insert(std::lower_bound(kept.begin(), kept.end(), b), b);
+  m = {changed_.size(), std::move(kept)};
+  return m.bodies;
 }
 
 /// Whether body a with timing t keeps clear of the bodies planned so far
@@ -345,14 +366,14 @@ void free_planner::set_rest(std::size_t b) {
   movers_[b] = sp_.at_rest(b);
   variant_[b] = variant_of(b, movers_[b].t);
   grid_.file(b, chain(b));
-  ++changes_;
+  changed_.push_back(b);
 }
 
 void free_planner::accept(std::size_t a, const body_timing& t) {
   movers_[a] = mover{&sp_.track_of(a), t};
   variant_[a] = variant_of(a, t);
   grid_.file(a, chain(a));
-  ++changes_;
+  changed_.push_back(a);
   state_[a] = planned;
   sequence_.push_back(a);
   makespan_ = std::max(makespan_, movers_[a].end());
