@@ -407,7 +407,7 @@ TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside 
     }
     sweep_chain k;
     k.at = {p};
-    const int n = 1 + int(g() % 40);  // past 32 too: chains_meet takes those in pieces
+    const int n = 1 + int(g() % 40);
     for (int i = 0; i < n; ++i) {
       p += vec3d(u(g), u(g), u(g)) * 2.0;
       k.at.push_back(p);

@@ -1,7 +1,6 @@
 #include "plan/schedule_check.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -157,34 +156,18 @@ sweep_chain point_chain(const vec3d& centre, double radius) {
 
 bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap) {
   if (!boxes_meet(a.lo, a.hi, b.lo, b.hi, gap)) return false;
-  // b's capsules near a's box, found once (chains made here have 16; a
-  // longer one is cut into pieces of 32).
-  struct near_capsule {
-    std::size_t j;
-    vec3d r, s, lo, hi;
-  };
-  std::array<near_capsule, 32> near;
-  vec3d p, q, lo, hi;
-  for (std::size_t first = 0; first < b.radius.size(); first += near.size()) {
-    std::size_t count = 0;
-    for (std::size_t j = first; j < std::min(b.radius.size(), first + near.size()); ++j) {
-      near_capsule& c = near[count];
-      capsule(b, j, c.r, c.s, c.lo, c.hi);
-      c.j = j;
-      count += boxes_meet(a.lo, a.hi, c.lo, c.hi, gap) ? 1 : 0;
-    }
-    for (std::size_t i = 0; count > 0 && i < a.radius.size(); ++i) {
-      capsule(a, i, p, q, lo, hi);
-      if (!boxes_meet(lo, hi, b.lo, b.hi, gap)) continue;
-      for (std::size_t k = 0; k < count; ++k) {
-        const near_capsule& c = near[k];
-        if (!boxes_meet(lo, hi, c.lo, c.hi, gap)) continue;
-        // Less a margin far above the distance's rounding: a pair left out
-        // here is never checked.
-        const double reach = a.radius[i] + b.radius[c.j] + gap;
-        const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(c.r) + glm::length(c.s) + reach);
-        if (segment_distance(p, q, c.r, c.s) < reach + margin) return true;
-      }
+  vec3d p, q, lo, hi, r, s, lo2, hi2;
+  for (std::size_t i = 0; i < a.radius.size(); ++i) {
+    capsule(a, i, p, q, lo, hi);
+    if (!boxes_meet(lo, hi, b.lo, b.hi, gap)) continue;
+    for (std::size_t j = 0; j < b.radius.size(); ++j) {
+      capsule(b, j, r, s, lo2, hi2);
+      if (!boxes_meet(lo, hi, lo2, hi2, gap)) continue;
+      // Less a margin far above the distance's rounding: a pair left out
+      // here is never checked.
+      const double reach = a.radius[i] + b.radius[j] + gap;
+      const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(s) + reach);
+      if (segment_distance(p, q, r, s) < reach + margin) return true;
     }
   }
   return false;
