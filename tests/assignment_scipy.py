@@ -151,5 +151,39 @@ class parts(unittest.TestCase):
         self.assertTrue(out.startswith("none pose.gltf: "), out)
 
 
+class one_shape(unittest.TestCase):
+    """Every part congruent: pair_points, whose auction starts from the
+    prices of the same problem over groups of 4 (two levels above 1,024
+    parts, one above 256)."""
+
+    def check(self, a, b):
+        tri = triangle(0, None)
+        lines = ["parts %d 1e-6" % len(a)] + [" ".join(repr(float(x)) for x in (tri - tri.mean(0) + p).ravel())
+                                               for p in np.vstack([a, b])]
+        got = run("\n".join(lines) + "\n")
+        self.assertEqual(sorted(got), list(range(len(a))))
+        cost = np.linalg.norm(a[:, None] - b[None], axis=2)
+        r, c = linear_sum_assignment(cost)
+        want = cost[r, c].sum()
+        self.assertAlmostEqual(cost[np.arange(len(a)), got].sum(), want, delta=1e-9 * cost.max() * len(a))
+
+    def test_grid_onto_a_far_sphere(self):
+        """The sphere demo's shape of problem: nearly tied everywhere."""
+        rng = np.random.default_rng(9)
+        a = np.stack(np.meshgrid(*[np.arange(11.0)] * 3), -1).reshape(-1, 3)[:1100] * 2.0
+        d = rng.normal(size=(1100, 3))
+        self.check(a, d / np.linalg.norm(d, axis=1)[:, None] * 30 + [80, 0, 0])
+
+    def test_a_grid_moved_along_its_rows(self):
+        """Exact ties: many pairings cost the same."""
+        a = np.stack(np.meshgrid(*[np.arange(9.0)] * 3), -1).reshape(-1, 3)[:600]
+        self.check(a, a + [3, 0, 0])
+
+    def test_far_from_origin(self):
+        rng = np.random.default_rng(10)
+        a = rng.uniform(-20, 20, size=(600, 3)) + 1e6
+        self.check(a, rng.normal(size=(600, 3)) * 5 + [1e6 + 60, 1e6, 1e6])
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -25,18 +25,22 @@ class solver {
       : costs_(costs), n_(n), candidates_(n), keep_(n, std::max<std::size_t>(per_row, 2)), bound_(n, inf), u_(n, 0),
         v_(n, 0), col_of_(n, none), row_of_(n, none), d_(n, inf), pred_(n, none), seen_(n, 0) {}
 
-  std::vector<std::size_t> solve() {
-    for (std::size_t i = 0; i < n_; ++i)
-      if (!choose(i, false)) return {};
+  std::vector<std::size_t> solve(assignment_prices* prices) {
     largest_ = costs_.largest(n_);
     tolerance_ = 1e-12 * std::max(largest_, 1e-300);
-    auction();
+    double epsilon = largest_ / 8;
+    if (prices && prices->v.size() == n_) v_ = prices->v, epsilon = prices->epsilon;
+    costs_.priced(v_);
+    for (std::size_t i = 0; i < n_; ++i)
+      if (!choose(i, false)) return {};
+    auction(epsilon);
     start();
     while (!free_.empty()) {
       const std::uint32_t s = free_.back();
       free_.pop_back();
       if (!augment(s)) return {};
     }
+    if (prices) prices->v = v_;
     return std::vector<std::size_t>(col_of_.begin(), col_of_.end());
   }
 
@@ -59,12 +63,12 @@ class solver {
   /// most rows paired and its searches are short. A warm start only: the
   /// exact stage does not rely on it (and stops it on a problem with no
   /// complete pairing, where prices would rise for ever).
-  void auction() {
+  void auction(double first) {
     std::vector<std::uint32_t> owner(n_), queue;
     // From an eighth of the largest cost down by fourths to 1e-7 of it
     // (measured on bench/parts_bench.py's scenes: smaller steps or a smaller
     // end save the exact stage little and cost the auction more).
-    for (double eps = largest_ / 8; eps > largest_ * 1e-7; eps /= 4) {
+    for (double eps = first; eps > largest_ * 1e-7; eps /= 4) {
       // A pair of the last phase that is within the new epsilon of its
       // row's best stays (epsilon complementary slackness holds for it);
       // the other rows bid again.
@@ -259,9 +263,10 @@ double assignment_costs::largest(std::size_t n) const {
   return out;
 }
 
-std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row) {
+std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row,
+                                          assignment_prices* prices) {
   if (n == 0) return {};
-  return solver(costs, n, per_row).solve();
+  return solver(costs, n, per_row).solve(prices);
 }
 
 std::vector<std::size_t> solve_assignment(const std::vector<double>& cost, std::size_t n, std::size_t per_row) {

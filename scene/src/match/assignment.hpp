@@ -54,12 +54,26 @@ class assignment_costs {
   /// none) at the start of each auction phase, where a problem may tighten
   /// its bounds with them.
   virtual void paired(const std::vector<std::uint32_t>& /*column_of*/) const {}
+  /// Told the solver's first v (zero, or a warm start's) before it asks
+  /// for any row's candidates.
+  virtual void priced(const std::vector<double>& /*v*/) const {}
+};
+
+/// Column duals (v: a column's price, negated). Given to the solver, a warm
+/// start: the auction starts from these prices at `epsilon` (they should
+/// be within about epsilon of an optimum's); handed back, the optimum's.
+struct assignment_prices {
+  std::vector<double> v;
+  double epsilon = 0;
 };
 
 /// The column of each of the `n` rows in a cheapest complete pairing, or an
 /// empty vector if there is no complete pairing of allowed pairs.
 /// `per_row` is the number of candidates each row starts with.
-std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row = 16);
+/// With `prices`, its v (if of size n) is the warm start, and it is
+/// replaced by the optimum's duals.
+std::vector<std::size_t> solve_assignment(const assignment_costs& costs, std::size_t n, std::size_t per_row = 16,
+                                          assignment_prices* prices = nullptr);
 
 /// A cost that forbids a pair in the dense form below.
 constexpr double assignment_forbidden = std::numeric_limits<double>::infinity();

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include <posetween/fit.hpp>
 
@@ -53,6 +54,27 @@ body make_body(const mesh& m, const part& p) {
   for (const auto& x : b.points) s += posetween::detail::dot(x - b.centre, x - b.centre);
   b.radius = b.points.empty() ? 0 : std::sqrt(s / double(b.points.size()));
   return b;
+}
+
+/// The box of points[items[b, e)].
+void bounds(const std::vector<std::uint32_t>& items, std::size_t b, std::size_t e, const std::vector<vec3d>& points,
+            vec3d& lo, vec3d& hi) {
+  lo = hi = points[items[b]];
+  for (std::size_t i = b; i < e; ++i)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], points[items[i]][c]), hi[c] = std::max(hi[c], points[items[i]][c]);
+}
+
+/// Orders items[b, e) about its middle along the longest side of their box
+/// [lo, hi] (the k-d trees' split): returns the middle.
+std::size_t halve(std::vector<std::uint32_t>& items, std::size_t b, std::size_t e, const std::vector<vec3d>& points,
+                  const vec3d& lo, const vec3d& hi) {
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (hi[c] - lo[c] > hi[axis] - lo[axis]) axis = c;
+  const std::size_t m = b + (e - b) / 2;
+  std::nth_element(items.begin() + long(b), items.begin() + long(m), items.begin() + long(e),
+                   [&](std::uint32_t p, std::uint32_t q) { return points[p][axis] < points[q][axis]; });
+  return m;
 }
 
 /// Columns (the pose's centroids) in a k-d tree whose nodes know the
@@ -123,7 +145,18 @@ class column_tree {
         sum[k] = sum[x.left] + sum[x.left + 1];
       }
       const double len = posetween::detail::norm(sum[k]);
-      x.aim = len > 0 ? sum[k] / len : vec3d(0);
+      if (len > 0) x.aim = sum[k] / len;  // else (no column paired) the last aim, still a bound
+      x.top = top_of(x);
+    }
+  }
+
+  /// Every column's v from `v` (by column): the copies, every node's
+  /// largest v and top.
+  void priced(const std::vector<double>& v) {
+    for (std::size_t e = 0; e < items_.size(); ++e) v_[e] = v[items_[e]];
+    for (std::size_t k = nodes_.size(); k-- > 0;) {  // children after parents
+      node& x = nodes_[k];
+      x.vmax = vmax_of(x);
       x.top = top_of(x);
     }
   }
@@ -136,11 +169,7 @@ class column_tree {
     nodes_[leaf_[slot]].top = top_of(nodes_[leaf_[slot]]);
     for (std::uint32_t k = leaf_[slot]; k != none; k = nodes_[k].parent) {
       node& x = nodes_[k];
-      double m = -std::numeric_limits<double>::infinity();
-      if (x.left == none)
-        for (std::size_t e = x.begin; e < x.end; ++e) m = std::max(m, v_[e]);
-      else
-        m = std::max(nodes_[x.left].vmax, nodes_[x.left + 1].vmax);
+      const double m = vmax_of(x);
       if (m == x.vmax) break;
       x.vmax = m;
     }
@@ -164,9 +193,7 @@ class column_tree {
   /// Fills node k (already allocated) over items_[b, e).
   void make(std::uint32_t k, std::size_t b, std::size_t e, std::uint32_t parent, const std::vector<vec3d>& points) {
     node x{points[items_[b]], points[items_[b]], b, e, none, parent, 0};  // v starts at 0
-    for (std::size_t i = b; i < e; ++i)
-      for (int c = 0; c < 3; ++c)
-        x.lo[c] = std::min(x.lo[c], points[items_[i]][c]), x.hi[c] = std::max(x.hi[c], points[items_[i]][c]);
+    bounds(items_, b, e, points, x.lo, x.hi);
     x.centre = (x.lo + x.hi) * 0.5;
     for (std::size_t i = b; i < e; ++i) x.radius = std::max(x.radius, travel(points[items_[i]], x.centre));
     if (e - b <= leaf_size) {
@@ -174,12 +201,7 @@ class column_tree {
       for (std::size_t i = b; i < e; ++i) leaf_[i] = k;
       return;
     }
-    int axis = 0;
-    for (int c = 1; c < 3; ++c)
-      if (x.hi[c] - x.lo[c] > x.hi[axis] - x.lo[axis]) axis = c;
-    const std::size_t m = b + (e - b) / 2;
-    std::nth_element(items_.begin() + long(b), items_.begin() + long(m), items_.begin() + long(e),
-                     [&](std::uint32_t p, std::uint32_t q) { return points[p][axis] < points[q][axis]; });
+    const std::size_t m = halve(items_, b, e, points, x.lo, x.hi);
     x.left = std::uint32_t(nodes_.size());
     nodes_[k] = x;
     nodes_.emplace_back();
@@ -219,6 +241,16 @@ class column_tree {
     // Less a margin far above the rounding of the terms.
     const double slack = 1e-12 * (dist + x.radius + std::abs(x.top));
     return std::max(box, dist - x.top - off * x.radius - slack);
+  }
+
+  /// The largest v of node x's points (from its children's).
+  double vmax_of(const node& x) const {
+    double m = -std::numeric_limits<double>::infinity();
+    if (x.left == none)
+      for (std::size_t e = x.begin; e < x.end; ++e) m = std::max(m, v_[e]);
+    else
+      m = std::max(nodes_[x.left].vmax, nodes_[x.left + 1].vmax);
+    return m;
   }
 
   /// The largest v - aim . (y - centre) of node x's points.
@@ -283,6 +315,181 @@ class column_tree {
   std::vector<node> nodes_;
 };
 
+/// A row's k columns of least travel - v over some column trees, as
+/// assignment_costs::cheapest answers: the search starts from the row's
+/// last candidates and the column after them at their keys now (v has only
+/// decreased since), a bound near the answer from the first node on.
+class column_search {
+ public:
+  explicit column_search(const std::vector<vec3d>& centres)
+      : centres_(centres), seen_(centres.size(), 0), after_(centres.size(), std::uint32_t(-1)) {}
+
+  /// `trees(q)` runs q over the trees holding the row's columns.
+  template <class Trees>
+  double cheapest(std::size_t i, const vec3d& at, const std::vector<double>& v, std::size_t k,
+                  std::vector<assignment_edge>& out, Trees&& trees) const {
+    const std::size_t n = centres_.size();
+    found_.clear();
+    if (++stamp_ == 0) std::fill(seen_.begin(), seen_.end(), 0), stamp_ = 1;
+    auto seed = [&](std::uint32_t j) {
+      if (j >= n || seen_[j] == stamp_ || found_.size() > k) return;
+      seen_[j] = stamp_;
+      const double cost = travel(centres_[j], at);
+      found_.push_back({cost - v[j], {j, cost}});
+    };
+    for (const auto& e : out) seed(e.column);
+    seed(after_[i]);
+    std::make_heap(found_.begin(), found_.end());
+    column_tree::query q{at, k + 1, found_, seen_, stamp_};
+    trees(q);
+    double rest = std::numeric_limits<double>::infinity();
+    after_[i] = std::uint32_t(-1);
+    if (found_.size() > k) {
+      std::pop_heap(found_.begin(), found_.end());
+      rest = found_.back().key;
+      after_[i] = found_.back().edge.column;
+      found_.pop_back();
+    }
+    out.clear();
+    for (const auto& f : found_) out.push_back(f.edge);
+    return rest;
+  }
+
+ private:
+  const std::vector<vec3d>& centres_;
+  mutable std::vector<column_tree::found> found_;
+  mutable std::vector<std::uint32_t> seen_, after_;  // a search's seeds (by stamp_), each row's column after its candidates
+  mutable std::uint32_t stamp_ = 0;
+};
+
+/// Points paired with points, every pair allowed, at the travel between
+/// them: one column tree.
+class point_costs final : public assignment_costs {
+ public:
+  point_costs(const std::vector<vec3d>& rows, const std::vector<vec3d>& columns)
+      : rows_(rows), columns_(columns), search_(columns), slot_of_(columns.size()), tree_of_(columns.size()) {
+    std::vector<std::uint32_t> all(columns.size());
+    for (std::size_t j = 0; j < all.size(); ++j) all[j] = std::uint32_t(j);
+    tree_.build(std::move(all), columns, slot_of_, 0, tree_of_);
+    vec3d lo = columns.empty() ? vec3d(0) : columns[0], hi = lo;
+    for (const auto* side : {&rows, &columns})
+      for (const vec3d& p : *side)
+        for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
+    largest_ = posetween::detail::norm(hi - lo);
+  }
+
+  double largest(std::size_t /*n*/) const override { return largest_; }
+  double cheapest(std::size_t i, const std::vector<double>& v, std::size_t k,
+                  std::vector<assignment_edge>& out) const override {
+    return search_.cheapest(i, rows_[i], v, k, out, [&](column_tree::query& q) { tree_.search(q); });
+  }
+  void lowered(std::uint32_t j, const std::vector<double>& v) const override { tree_.lowered(slot_of_[j], v[j]); }
+  void priced(const std::vector<double>& v) const override { tree_.priced(v); }
+  void paired(const std::vector<std::uint32_t>& column_of) const override {
+    std::vector<vec3d> from(columns_.size(), vec3d(std::numeric_limits<double>::quiet_NaN()));
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      if (column_of[i] < columns_.size()) from[slot_of_[column_of[i]]] = rows_[i];
+    tree_.aim(from);
+  }
+  /// Aims the tree's plane bounds along each column's expected direction of
+  /// travel (zero where none).
+  void aim(const std::vector<vec3d>& direction) const {
+    std::vector<vec3d> from(columns_.size(), vec3d(std::numeric_limits<double>::quiet_NaN()));
+    for (std::size_t j = 0; j < columns_.size(); ++j)
+      if (posetween::detail::dot(direction[j], direction[j]) > 0) from[slot_of_[j]] = columns_[j] - direction[j];
+    tree_.aim(from);
+  }
+
+  void row(std::size_t i, std::vector<assignment_edge>& out) const override {
+    out.clear();
+    for (std::size_t j = 0; j < columns_.size(); ++j) out.push_back({std::uint32_t(j), travel(columns_[j], rows_[i])});
+  }
+
+ private:
+  const std::vector<vec3d>& rows_;
+  const std::vector<vec3d>& columns_;
+  column_search search_;
+  mutable column_tree tree_;
+  std::vector<std::uint32_t> slot_of_, tree_of_;
+  double largest_ = 0;
+};
+
+/// Splits items[b, e) into groups of at most 4 neighbours (halved as the
+/// k-d trees are): each point's group, each group's centroid.
+void split(std::vector<std::uint32_t>& items, std::size_t b, std::size_t e, const std::vector<vec3d>& points,
+           std::vector<std::uint32_t>& group_of, std::vector<vec3d>& centres) {
+  if (e - b <= 4) {
+    vec3d c(0);
+    for (std::size_t k = b; k < e; ++k) c += points[items[k]], group_of[items[k]] = std::uint32_t(centres.size());
+    centres.push_back(c / double(e - b));
+    return;
+  }
+  vec3d lo, hi;
+  bounds(items, b, e, points, lo, hi);
+  const std::size_t m = halve(items, b, e, points, lo, hi);
+  split(items, b, m, points, group_of, centres);
+  split(items, m, e, points, group_of, centres);
+}
+
+/// The points in groups of at most 4 neighbours; the number of groups and
+/// their sizes depend on the number of points only.
+void group(const std::vector<vec3d>& points, std::vector<std::uint32_t>& group_of, std::vector<vec3d>& centres) {
+  std::vector<std::uint32_t> items(points.size());
+  for (std::size_t i = 0; i < items.size(); ++i) items[i] = std::uint32_t(i);
+  group_of.assign(points.size(), 0);
+  centres.clear();
+  if (!points.empty()) split(items, 0, items.size(), points, group_of, centres);
+}
+
+/// The cheapest pairing of `rows` with `columns` (as many) at the travel
+/// between them, and its column duals. Above 256 points, the auction starts
+/// from the prices of the same problem over groups of 4 neighbours on each
+/// side (solved the same way, each group as its centroid): a column's
+/// price is its group's plus its offset from the group's centroid along
+/// the direction the group travels (the gradient of an optimum's prices,
+/// which grow at unit rate along each pair's path), and the first epsilon
+/// a tenth of the mean offset, where from zero prices it is an eighth of
+/// the scene. The prices of nearby columns then agree about as they will
+/// at the optimum, and the auction's costly first phases (each bid asks
+/// the tree again) are gone: on bench/parts_bench.py's 16,384 boxes, one
+/// pose 2.2x to 2.8x faster. The exact stage still proves the optimum.
+std::vector<std::size_t> pair_points(const std::vector<vec3d>& rows, const std::vector<vec3d>& columns,
+                                     assignment_prices& prices) {
+  const std::size_t n = rows.size();
+  prices.v.clear();
+  const point_costs costs(rows, columns);
+  if (n > 256) {
+    std::vector<std::uint32_t> row_group, column_group;
+    std::vector<vec3d> row_centres, column_centres;
+    group(rows, row_group, row_centres);
+    group(columns, column_group, column_centres);
+    assignment_prices coarse;
+    const auto pairs = pair_points(row_centres, column_centres, coarse);
+    if (!pairs.empty()) {
+      std::vector<vec3d> aim(column_centres.size(), vec3d(0));
+      for (std::size_t g = 0; g < pairs.size(); ++g) {
+        const vec3d d = column_centres[pairs[g]] - row_centres[g];
+        const double len = travel(column_centres[pairs[g]], row_centres[g]);
+        if (len > 0 && std::isfinite(len)) aim[pairs[g]] = d / len;
+      }
+      prices.v.resize(n);
+      std::vector<vec3d> direction(n);
+      double spread = 0;  // the mean distance of a column from its group's centroid
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint32_t g = column_group[j];
+        prices.v[j] = coarse.v[g] + posetween::detail::dot(aim[g], columns[j] - column_centres[g]);
+        direction[j] = aim[g];
+        spread += travel(columns[j], column_centres[g]) / double(n);
+      }
+      // A tenth of that (measured on bench/parts_bench.py's 16,384 boxes,
+      // both poses: a third or a hundredth of it cost up to 1.5x more).
+      prices.epsilon = spread / 10;
+      costs.aim(direction);
+    }
+  }
+  return solve_assignment(costs, n, 16, &prices);
+}
+
 /// The pairing's inputs: both sides' bodies (START's first), their clusters.
 class shapes final : public assignment_costs {
  public:
@@ -336,8 +543,7 @@ class shapes final : public assignment_costs {
     // The pose's centroids, a tree per cluster.
     for (std::size_t j = 0; j < n_; ++j) centres_.push_back(bodies_[n_ + j].centre);
     slot_of_.assign(n_, 0);
-    seen_.assign(n_, 0);
-    after_.assign(n_, std::uint32_t(-1));
+    search_.emplace(centres_);
     tree_of_.assign(n_, 0);
     trees_.resize(clusters_.size());
     for (std::size_t c = 0; c < clusters_.size(); ++c)
@@ -350,38 +556,26 @@ class shapes final : public assignment_costs {
 
   double largest(std::size_t /*n*/) const override { return largest_; }
 
+  /// Whether every START part may pair with every part of the pose: then
+  /// the problem is row_points() with column_points().
+  bool one_cluster() const {
+    return clusters_.size() == 1 && clusters_[0].partners.size() == 1 && clusters_[0].partners[0].second;
+  }
+  const std::vector<vec3d>& column_points() const { return centres_; }
+  std::vector<vec3d> row_points() const {
+    std::vector<vec3d> out;
+    for (std::size_t i = 0; i < n_; ++i) out.push_back(bodies_[i].centre);
+    return out;
+  }
+
   double cheapest(std::size_t i, const std::vector<double>& v, std::size_t k,
                   std::vector<assignment_edge>& out) const override {
     const auto& partners = clusters_[bodies_[i].cluster].partners;
     for (const auto& p : partners)
       if (!p.second) return assignment_costs::cheapest(i, v, k, out);  // pairs decided one by one
-    // The row's last candidates and the column after them start the
-    // search at their keys now (v has only decreased since): a bound near
-    // the answer from the first node on.
-    found_.clear();
-    if (++stamp_ == 0) std::fill(seen_.begin(), seen_.end(), 0), stamp_ = 1;
-    auto seed = [&](std::uint32_t j) {
-      if (j >= n_ || seen_[j] == stamp_ || found_.size() > k) return;
-      seen_[j] = stamp_;
-      const double cost = travel(centres_[j], bodies_[i].centre);
-      found_.push_back({cost - v[j], {j, cost}});
-    };
-    for (const auto& e : out) seed(e.column);
-    seed(after_[i]);
-    std::make_heap(found_.begin(), found_.end());
-    column_tree::query q{bodies_[i].centre, k + 1, found_, seen_, stamp_};
-    for (const auto& p : partners) trees_[p.first].search(q);
-    double rest = std::numeric_limits<double>::infinity();
-    after_[i] = std::uint32_t(-1);
-    if (found_.size() > k) {
-      std::pop_heap(found_.begin(), found_.end());
-      rest = found_.back().key;
-      after_[i] = found_.back().edge.column;
-      found_.pop_back();
-    }
-    out.clear();
-    for (const auto& f : found_) out.push_back(f.edge);
-    return rest;
+    return search_->cheapest(i, bodies_[i].centre, v, k, out, [&](column_tree::query& q) {
+      for (const auto& p : partners) trees_[p.first].search(q);
+    });
   }
 
   void lowered(std::uint32_t j, const std::vector<double>& v) const override {
@@ -480,9 +674,7 @@ class shapes final : public assignment_costs {
   std::vector<vec3d> centres_;  // the pose's centroids
   mutable std::vector<column_tree> trees_;  // per cluster; lowered() keeps their bounds tight
   std::vector<std::uint32_t> slot_of_, tree_of_;
-  mutable std::vector<column_tree::found> found_;
-  mutable std::vector<std::uint32_t> seen_, after_;  // a search's seeds (by stamp_), each row's column after its candidates
-  mutable std::uint32_t stamp_ = 0;
+  std::optional<column_search> search_;
   double largest_ = 0;
 };
 
@@ -495,7 +687,13 @@ std::vector<std::size_t> pair_nearest(const scene_parts& a, const scene_parts& b
                    std::to_string(a.parts.size()));
   nearest_stats ignored;
   const shapes problem(a, b, tolerance, stats ? *stats : ignored);
-  const auto pairs = solve_assignment(problem, a.parts.size());
+  std::vector<std::size_t> pairs;
+  if (problem.one_cluster()) {
+    assignment_prices prices;
+    pairs = pair_points(problem.row_points(), problem.column_points(), prices);
+  } else {
+    pairs = solve_assignment(problem, a.parts.size());
+  }
   if (pairs.empty())
     throw io_error(b.path + ": its parts cannot all be paired with " + a.path +
                    "'s parts of the same shape (same faces, rigid within the tolerance)");
