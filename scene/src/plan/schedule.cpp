@@ -98,10 +98,7 @@ mover at_next_pose(const segment_planner& sp, std::size_t b) { return mover{&sp.
 box world(const segment_planner& sp) {
   box all;
   for (std::size_t b = 0; b < sp.size(); ++b)
-    for (const bool next : {false, true}) {
-      const box x = sp.still_box(b, next);
-      all.add(x.lo, 0), all.add(x.hi, 0);
-    }
+    for (const bool next : {false, true}) all.add(sp.still_box(b, next));
   return all;
 }
 
@@ -127,7 +124,7 @@ class free_planner {
       variant_of(b, sp.at_rest(b).t);
       for (const bool next : {false, true}) {
         still_[next].push_back(sp.still_box(b, next));
-        scene_[next].add(still_[next].back().lo, 0), scene_[next].add(still_[next].back().hi, 0);
+        scene_[next].add(still_[next].back());
       }
       grid_.file(b, chain(b));
     }

@@ -57,6 +57,10 @@ struct box {
     lo = glm::min(lo, c - vec3d(r));
     hi = glm::max(hi, c + vec3d(r));
   }
+  void add(const box& o) {
+    lo = glm::min(lo, o.lo);
+    hi = glm::max(hi, o.hi);
+  }
   bool meets(const box& o) const {
     return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y && lo.z <= o.hi.z && o.lo.z <= hi.z;
   }
