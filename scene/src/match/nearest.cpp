@@ -556,17 +556,26 @@ class shapes final : public assignment_costs {
 
   double largest(std::size_t /*n*/) const override { return largest_; }
 
-  /// Whether every START part may pair with every part of the pose: then
-  /// the problem is row_points() with column_points().
-  bool one_cluster() const {
-    return clusters_.size() == 1 && clusters_[0].partners.size() == 1 && clusters_[0].partners[0].second;
-  }
-  const std::vector<vec3d>& column_points() const { return centres_; }
-  std::vector<vec3d> row_points() const {
-    std::vector<vec3d> out;
-    for (std::size_t i = 0; i < n_; ++i) out.push_back(bodies_[i].centre);
+  /// The problem as independent ones, one per cluster, where every
+  /// cluster's START parts may pair with its own pose parts only, with any
+  /// of them, and as many on both sides (congruent parts, no two clusters
+  /// within the tolerance of each other): each cluster's START parts and
+  /// pose parts (their indices). Empty where the clusters do not separate.
+  std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> separate() const {
+    std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> out(clusters_.size());
+    for (std::size_t i = 0; i < n_; ++i) out[bodies_[i].cluster].first.push_back(std::uint32_t(i));
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      const auto& p = clusters_[c].partners;
+      const bool alone = p.size() == 1 && p[0].first == c && p[0].second;
+      if (clusters_[c].rows ? !alone : !clusters_[c].columns.empty()) return {};
+      if (out[c].first.size() != clusters_[c].columns.size()) return {};
+      out[c].second = clusters_[c].columns;
+    }
     return out;
   }
+
+  /// The START part's centroid, or the pose part's.
+  const vec3d& centre(std::size_t i, bool pose) const { return bodies_[pose ? n_ + i : i].centre; }
 
   double cheapest(std::size_t i, const std::vector<double>& v, std::size_t k,
                   std::vector<assignment_edge>& out) const override {
@@ -678,6 +687,15 @@ class shapes final : public assignment_costs {
   double largest_ = 0;
 };
 
+/// The whole problem at once (clusters that may pair with each other).
+std::vector<std::size_t> solve_or_throw(const shapes& problem, const scene_parts& a, const scene_parts& b) {
+  auto pairs = solve_assignment(problem, a.parts.size());
+  if (pairs.empty())
+    throw io_error(b.path + ": its parts cannot all be paired with " + a.path +
+                   "'s parts of the same shape (same faces, rigid within the tolerance)");
+  return pairs;
+}
+
 }  // namespace
 
 std::vector<std::size_t> pair_nearest(const scene_parts& a, const scene_parts& b, double tolerance,
@@ -687,16 +705,17 @@ std::vector<std::size_t> pair_nearest(const scene_parts& a, const scene_parts& b
                    std::to_string(a.parts.size()));
   nearest_stats ignored;
   const shapes problem(a, b, tolerance, stats ? *stats : ignored);
-  std::vector<std::size_t> pairs;
-  if (problem.one_cluster()) {
+  const auto clusters = problem.separate();
+  if (clusters.empty()) return solve_or_throw(problem, a, b);
+  std::vector<std::size_t> pairs(a.parts.size());
+  for (const auto& [rows, columns] : clusters) {
+    std::vector<vec3d> from, to;
+    for (const std::uint32_t i : rows) from.push_back(problem.centre(i, false));
+    for (const std::uint32_t j : columns) to.push_back(problem.centre(j, true));
     assignment_prices prices;
-    pairs = pair_points(problem.row_points(), problem.column_points(), prices);
-  } else {
-    pairs = solve_assignment(problem, a.parts.size());
+    const auto got = pair_points(from, to, prices);
+    for (std::size_t k = 0; k < got.size(); ++k) pairs[rows[k]] = columns[got[k]];
   }
-  if (pairs.empty())
-    throw io_error(b.path + ": its parts cannot all be paired with " + a.path +
-                   "'s parts of the same shape (same faces, rigid within the tolerance)");
   return pairs;
 }
 
