@@ -176,7 +176,7 @@ class column_tree {
   }
 
  private:
-  static constexpr std::size_t leaf_size = 8;
+  static constexpr std::size_t leaf_size = 16;
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
   struct node {
     vec3d lo, hi;
