@@ -433,6 +433,81 @@ void embed_images(json& doc, appender& add, const fs::path& start_dir, const std
   }
 }
 
+/// Where the animation's bytes go: START's GLB BIN chunk (buffer 0, its
+/// bytes into `data`), or a buffer of its own (a data URI in .gltf, the BIN
+/// chunk in a GLB written from a .gltf). Returns the buffer's index.
+int animation_buffer(document& d, bool binary, const std::string& start_path, const fs::path* self_contained,
+                     std::string& data) {
+  json& doc = d.doc;
+  if (binary) {
+    data = pack_into_bin(doc, d, start_path, self_contained);
+    return 0;
+  }
+  if (d.has_bin)  // a GLB's chunk goes into the .gltf as a data URI
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(d.bin);
+  doc["buffers"].push_back(json::object());
+  return int(doc["buffers"].size()) - 1;
+}
+
+/// Every written track's floats one after the other in one buffer view (a
+/// view each would be 8,192 more JSON objects for 4,096 nodes): at[n] is
+/// node n's offset in it. Returns the view's index, or -1 if none.
+int append_tracks(json& doc, std::string& data, int buffer, const std::vector<trs_track>& tracks,
+                  std::vector<std::size_t>& at) {
+  at.assign(tracks.size(), 0);
+  while (data.size() % 4) data.push_back('\0');
+  const std::size_t first = data.size();
+  for (std::size_t n = 0; n < tracks.size(); ++n)
+    if (tracks[n].written) {
+      at[n] = data.size() - first;
+      for (const auto* v : {&tracks[n].translations, &tracks[n].rotations})
+        data.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(float));
+    }
+  if (data.size() == first) return -1;
+  doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", first}, {"byteLength", data.size() - first}});
+  return int(doc["bufferViews"].size()) - 1;
+}
+
+/// Node n's "matrix" as translation, rotation and scale (animated nodes
+/// must use TRS).
+void use_trs(json& node, const glm::dmat4& local) {
+  if (!node.contains("matrix")) return;
+  vec3d t, s;
+  posetween::quatd q;
+  decompose(local, t, q, s);
+  node.erase("matrix");
+  node["translation"] = {t.x, t.y, t.z};
+  node["rotation"] = {q.x, q.y, q.z, q.w};
+  node["scale"] = {s.x, s.y, s.z};
+}
+
+/// The animation's accessors, samplers and channels for every written
+/// track, as text for `text` (times: the input accessor, block: the tracks'
+/// buffer view, at: each node's offset in it); fails naming the output if a
+/// track has no translation-rotation form.
+void describe_tracks(json& doc, spliced_arrays& text, const std::vector<scene_node>& nodes,
+                     const std::vector<trs_track>& tracks, const std::vector<std::size_t>& at, int times, int block,
+                     const std::string& start_path, const std::string& output_path) {
+  const std::size_t outputs = doc["accessors"].size();
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (!tracks[n].written) continue;
+    if (!tracks[n].trs)
+      fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
+                            ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
+    use_trs(doc["nodes"][n], nodes[n].local);
+    std::size_t offset = at[n];
+    for (const auto& [values, path, width] : {std::tuple{&tracks[n].translations, "translation", 3},
+                                              std::tuple{&tracks[n].rotations, "rotation", 4}}) {
+      const std::size_t k = text.count(1);  // this sampler's index, and its output accessor's - outputs
+      text.add(0, {"{\"bufferView\":", block, ",\"byteOffset\":", offset, ",\"componentType\":5126,\"count\":",
+                   values->size() / std::size_t(width), width == 3 ? ",\"type\":\"VEC3\"}" : ",\"type\":\"VEC4\"}"});
+      text.add(1, {"{\"input\":", times, ",\"output\":", outputs + k, ",\"interpolation\":\"LINEAR\"}"});
+      text.add(2, {"{\"sampler\":", k, ",\"target\":{\"node\":", n, ",\"path\":\"", path, "\"}}"});
+      offset += values->size() * sizeof(float);
+    }
+  }
+}
+
 }  // namespace
 
 void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& start_path, const std::vector<scene_node>& nodes,
@@ -444,21 +519,8 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   if (!self_contained) relocate_uris(doc, start_dir, fs::absolute(output_path).parent_path());
   for (const char* key : {"accessors", "bufferViews", "buffers", "animations"})
     if (!doc.contains(key)) doc[key] = json::array();
-
-  // The animation's bytes: in the GLB's BIN chunk (buffer 0), or a buffer
-  // of its own (a data URI in .gltf, the BIN chunk in a GLB written from a
-  // .gltf).
   std::string data;
-  int buffer = 0;
-  if (binary) {
-    data = pack_into_bin(doc, d, start_path, self_contained ? &start_dir : nullptr);
-  } else {
-    if (d.has_bin) {  // a GLB's chunk goes into the .gltf as a data URI
-      doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(d.bin);
-    }
-    doc["buffers"].push_back(json::object());
-    buffer = int(doc["buffers"].size()) - 1;
-  }
+  const int buffer = animation_buffer(d, binary, start_path, self_contained ? &start_dir : nullptr, data);
   appender add{doc, data, buffer};
   if (self_contained) embed_images(doc, add, start_dir, start_path);
 
@@ -474,47 +536,10 @@ void encode_gltf_scene(const byte_sink& put, bool binary, const std::string& sta
   std::vector<float> times;
   for (const double t : motion.times) times.push_back(float(t));
   const int input = add.accessor(times, "SCALAR", 1, true);
-  // Every track's floats one after the other in one buffer view (a view
-  // each would be 8,192 more JSON objects for 4,096 nodes).
-  std::vector<std::size_t> at(nodes.size(), 0);
-  while (data.size() % 4) data.push_back('\0');
-  const std::size_t first = data.size();
-  for (std::size_t n = 0; n < nodes.size(); ++n)
-    if (tracks[n].written) {
-      at[n] = data.size() - first;
-      for (const auto* v : {&tracks[n].translations, &tracks[n].rotations})
-        data.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(float));
-    }
-  const int block = data.size() > first ? int(doc["bufferViews"].size()) : -1;
-  if (block >= 0) doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", first}, {"byteLength", data.size() - first}});
+  std::vector<std::size_t> at;
+  const int block = append_tracks(doc, data, buffer, tracks, at);
   spliced_arrays text;  // [0] accessors, [1] samplers, [2] channels
-  const std::size_t outputs = doc["accessors"].size();
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (!tracks[n].written) continue;
-    if (!tracks[n].trs)
-      fail(output_path, "node '" + nodes[n].name + "' of " + start_path +
-                            ": its motion has no translation-rotation form in its parent's frame (a parent scaled unevenly)");
-    json& node = doc["nodes"][n];
-    if (node.contains("matrix")) {  // animated nodes must use TRS
-      vec3d t, s;
-      posetween::quatd q;
-      decompose(nodes[n].local, t, q, s);
-      node.erase("matrix");
-      node["translation"] = {t.x, t.y, t.z};
-      node["rotation"] = {q.x, q.y, q.z, q.w};
-      node["scale"] = {s.x, s.y, s.z};
-    }
-    std::size_t offset = at[n];
-    for (const auto& [values, path, width] : {std::tuple{&tracks[n].translations, "translation", 3},
-                                              std::tuple{&tracks[n].rotations, "rotation", 4}}) {
-      const std::size_t k = text.count(1);  // this sampler's index, and its output accessor's - outputs
-      text.add(0, {"{\"bufferView\":", block, ",\"byteOffset\":", offset, ",\"componentType\":5126,\"count\":",
-                   values->size() / std::size_t(width), width == 3 ? ",\"type\":\"VEC3\"}" : ",\"type\":\"VEC4\"}"});
-      text.add(1, {"{\"input\":", input, ",\"output\":", outputs + k, ",\"interpolation\":\"LINEAR\"}"});
-      text.add(2, {"{\"sampler\":", k, ",\"target\":{\"node\":", n, ",\"path\":\"", path, "\"}}"});
-      offset += values->size() * sizeof(float);
-    }
-  }
+  describe_tracks(doc, text, nodes, tracks, at, input, block, start_path, output_path);
   json anim = {{"name", "posetween"}, {"samplers", json::array()}, {"channels", json::array()}};
   if (text.count(1) > 0) {
     doc["accessors"].push_back(text.placeholder(0));
