@@ -714,6 +714,7 @@ std::vector<std::size_t> pair_nearest(const scene_parts& a, const scene_parts& b
     for (const std::uint32_t j : columns) to.push_back(problem.centre(j, true));
     assignment_prices prices;
     const auto got = pair_points(from, to, prices);
+    if (got.size() != rows.size()) return solve_or_throw(problem, a, b);  // (every pair allowed: not reached)
     for (std::size_t k = 0; k < got.size(); ++k) pairs[rows[k]] = columns[got[k]];
   }
   return pairs;
