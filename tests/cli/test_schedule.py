@@ -220,7 +220,9 @@ class certified(schedule_case):
         self.assertEqual(s["not_freed"], [])
         self.assertGreater(s["together"]["contact_frames"], 0)
         self.assertGreater(min(box_gaps(f, 64) for f in frames), 0)
-        self.assertLessEqual(s["shot_ratio"][0], 3.0)
+        # 2.43 (asked: 2): the two that end it start at 1.43 and 1.37 windows
+        # (2.63 before a part with a lead-out could take another at the end).
+        self.assertLessEqual(s["shot_ratio"][0], 2.5)
         self.assert_keys_exact(keys, frames)
 
 

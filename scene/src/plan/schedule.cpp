@@ -143,11 +143,14 @@ class free_planner {
                                  double before = std::numeric_limits<double>::infinity());
   bool place(std::size_t a, body_timing t);
   bool place_led(std::size_t a);
+  std::optional<body_timing> led(std::size_t a, double before);
+  void retime(std::size_t a, const body_timing& t);
   bool clear_at(std::size_t a, const vec3d& slide, bool next) const;
   double exit_slide(std::size_t a, const vec3d& u, bool next) const;
   void accept(std::size_t a, const body_timing& t);
   void unplan(const std::vector<char>& out, std::deque<std::size_t>& queue);
   void compact();
+  std::optional<body_timing> soonest(std::size_t a, const body_timing& now);
   std::size_t variant_of(std::size_t a, const body_timing& t);
   bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b);
   const std::vector<std::size_t>& chains_meeting(std::size_t a, std::size_t va);
@@ -366,11 +369,16 @@ void free_planner::set_rest(std::size_t b) {
   changed_.push_back(b);
 }
 
-void free_planner::accept(std::size_t a, const body_timing& t) {
+/// Body a's timing (and so its chain) is now t.
+void free_planner::retime(std::size_t a, const body_timing& t) {
   movers_[a] = mover{&sp_.track_of(a), t};
   variant_[a] = variant_of(a, t);
   grid_.file(a, chain(a));
   changed_.push_back(a);
+}
+
+void free_planner::accept(std::size_t a, const body_timing& t) {
+  retime(a, t);
   state_[a] = planned;
   sequence_.push_back(a);
   makespan_ = std::max(makespan_, movers_[a].end());
@@ -453,7 +461,8 @@ double free_planner::exit_slide(std::size_t a, const vec3d& u, bool next) const 
 /// body's radius), the one that lets it start first; failing all of those,
 /// the first that fits of the same directions with the slide that takes it
 /// out of the box around every body (a box at the bottom of a deep well).
-bool free_planner::place_led(std::size_t a) {
+/// Only one that starts before `before`.
+std::optional<body_timing> free_planner::led(std::size_t a, double before) {
   const track& ta = sp_.track_of(a);
   const vec3d pivot = ta.plan->bodies()[a].pivot;
   const rigidd x0 = ta.at(0), x1 = ta.at(1);
@@ -476,10 +485,10 @@ bool free_planner::place_led(std::size_t a) {
     body_timing t;
     if (kind != 1) t.lead_out = out, t.out_share = 0.25;
     if (kind != 0) t.lead_in = in, t.in_share = 0.25;
-    const std::optional<double> s = earliest(a, t, best ? best->start : std::numeric_limits<double>::infinity());
+    const std::optional<double> s = earliest(a, t, best ? best->start : before);
     if (!s) return false;
     t.start = *s;
-    if (!best || t.start < best->start) best = t;
+    if (t.start < (best ? best->start : before)) best = t;
     return true;
   };
   for (const int kind : {0, 1, 2})  // each direction's shortest slide that fits
@@ -495,9 +504,14 @@ bool free_planner::place_led(std::size_t a) {
       const double slide = exit_slide(a, kind == 1 ? turn.rotate(d) : d, kind == 1);
       if (slide > 4 * sp_.radius(a) && std::isfinite(slide)) lead(kind, d, slide);
     }
-  if (!best) return false;
-  accept(a, *best);
-  return true;
+  return best;
+}
+
+/// Body a planned with its best lead (led()).
+bool free_planner::place_led(std::size_t a) {
+  const std::optional<body_timing> best = led(a, std::numeric_limits<double>::infinity());
+  if (best) accept(a, *best);
+  return bool(best);
 }
 
 /// Returns the planned bodies listed in `out` to the queue's front (in the
@@ -521,7 +535,10 @@ void free_planner::unplan(const std::vector<char>& out, std::deque<std::size_t>&
 /// Every planned body, the last to end first, moved to its earliest start
 /// among all the others as planned (a body planned early was planned
 /// before those that now wait for it, and a body planned late may find
-/// room earlier once they are all known), while that shortens the shot.
+/// room earlier once they are all known), while that shortens the shot;
+/// those that end in the shot's last quarter window with a lead-out also
+/// with none or another (the lead a body took when it was planned may not
+/// be the one that starts first once every body is known).
 void free_planner::compact() {
   conservative_ = false;  // every body is planned or stays
   for (int round = 0; round < 4; ++round) {
@@ -530,14 +547,17 @@ void free_planner::compact() {
       return movers_[x].end() != movers_[y].end() ? movers_[x].end() > movers_[y].end() : x < y;
     });
     bool moved = false;
+    const double tail = makespan_ - 0.25;
     for (const std::size_t a : by_end) {
       const body_timing t = movers_[a].t;
       if (t.start <= 0) continue;
-      const std::optional<double> s = earliest(a, t, t.start);
-      if (!s || !(*s < t.start)) continue;
       body_timing u = t;
-      u.start = *s;
-      movers_[a] = mover{&sp_.track_of(a), u};
+      if (const std::optional<double> s = earliest(a, t, t.start); s && *s < t.start) u.start = *s;
+      // The bodies that end the shot: also with no lead, or another.
+      if (movers_[a].end() > tail && u.start > 0)
+        if (const std::optional<body_timing> v = soonest(a, u); v && v->start < u.start) u = *v;
+      if (!(u.start < t.start)) continue;
+      retime(a, u);
       moved = true;
     }
     makespan_ = 0;
@@ -545,6 +565,22 @@ void free_planner::compact() {
     if (!moved) break;
   }
   conservative_ = true;
+}
+
+/// Body a's earliest timing: with no lead, and where its timing `now` has
+/// a lead (it took one because it could not move on its own path) also
+/// with that lead or another. A body that can move on its own path waits
+/// rather than leave it.
+std::optional<body_timing> free_planner::soonest(std::size_t a, const body_timing& now) {
+  std::optional<body_timing> best;
+  for (body_timing t : {body_timing{}, now}) {
+    t.start = 0;
+    const std::optional<double> s = earliest(a, t, best ? best->start : std::numeric_limits<double>::infinity());
+    if (s && (!best || *s < best->start)) t.start = *s, best = t;
+  }
+  if (now.leads() && (!best || best->start > 0))
+    if (const std::optional<body_timing> l = led(a, best ? best->start : std::numeric_limits<double>::infinity())) best = l;
+  return best;
 }
 
 /// Prioritised planning in the blocking graph's order. A body that cannot
