@@ -150,7 +150,6 @@ class free_planner {
   void accept(std::size_t a, const body_timing& t);
   void unplan(const std::vector<char>& out, std::deque<std::size_t>& queue);
   void compact();
-  std::optional<body_timing> soonest(std::size_t a, const body_timing& now);
   std::size_t variant_of(std::size_t a, const body_timing& t);
   bool meets(std::size_t a, std::size_t va, const body_timing& t, std::size_t b);
   const std::vector<std::size_t>& chains_meeting(std::size_t a, std::size_t va);
@@ -553,9 +552,15 @@ void free_planner::compact() {
       if (t.start <= 0) continue;
       body_timing u = t;
       if (const std::optional<double> s = earliest(a, t, t.start); s && *s < t.start) u.start = *s;
-      // The bodies that end the shot: also with no lead, or another.
-      if (movers_[a].end() > tail && u.start > 0)
-        if (const std::optional<body_timing> v = soonest(a, u); v && v->start < u.start) u = *v;
+      // A body that ends the shot with a lead (it took one because it could
+      // not move on its own path): also with none, or another. A body that
+      // can move on its own path waits rather than leave it.
+      if (t.leads() && movers_[a].end() > tail && u.start > 0) {
+        body_timing plain;
+        if (const std::optional<double> s = earliest(a, plain, u.start); s && *s <= u.start) plain.start = *s, u = plain;
+        if (u.start > 0)
+          if (const std::optional<body_timing> l = led(a, u.start)) u = *l;
+      }
       if (!(u.start < t.start)) continue;
       retime(a, u);
       moved = true;
@@ -565,22 +570,6 @@ void free_planner::compact() {
     if (!moved) break;
   }
   conservative_ = true;
-}
-
-/// Body a's earliest timing: with no lead, and where its timing `now` has
-/// a lead (it took one because it could not move on its own path) also
-/// with that lead or another. A body that can move on its own path waits
-/// rather than leave it.
-std::optional<body_timing> free_planner::soonest(std::size_t a, const body_timing& now) {
-  std::optional<body_timing> best;
-  for (body_timing t : {body_timing{}, now}) {
-    t.start = 0;
-    const std::optional<double> s = earliest(a, t, best ? best->start : std::numeric_limits<double>::infinity());
-    if (s && (!best || *s < best->start)) t.start = *s, best = t;
-  }
-  if (now.leads() && (!best || best->start > 0))
-    if (const std::optional<body_timing> l = led(a, best ? best->start : std::numeric_limits<double>::infinity())) best = l;
-  return best;
 }
 
 /// Prioritised planning in the blocking graph's order. A body that cannot
