@@ -144,6 +144,16 @@ def tunnel(folder):
     return keys(folder, [[("wall", w, wf), ("box", b, f)], [("wall", w, wf), ("box", b + [3, 0, 0], f)]])
 
 
+def sink(folder, how):
+    """A unit box resting on a slab (touching it: exempt in START), which
+    stays. END: the box pushed 0.4 into the slab ('in'), slid 2 along it
+    ('along'), or lifted 2 off it ('up')."""
+    slab, sf = cuboid((-3, -3, -1), (3, 3, 0))
+    b, f = box((0, 0, 0.5))
+    shift = {"in": (0, 0, -0.4), "along": (2, 0, 0), "up": (0, 0, 2)}[how]
+    return keys(folder, [[("slab", slab, sf), ("box", b, f)], [("slab", slab, sf), ("box", b + shift, f)]])
+
+
 def grid_to_sphere(folder, n, spacing=1.6, size=1.0):
     """n = k^3 unit boxes from a k x k x k grid (gaps of spacing - size) to a
     Fibonacci sphere of about the same spacing, in index order."""

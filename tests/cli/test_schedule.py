@@ -20,7 +20,9 @@ import meshfiles as mf  # noqa: E402
 import schedule_scenes as sc  # noqa: E402
 
 CLI = os.environ["TWEEN_CLI"]
-QUICK = os.environ.get("SCHEDULE_QUICK") == "1"  # an unoptimised (sanitizer) build: no 64 boxes
+QUICK = os.environ.get("SCHEDULE_QUICK") == "1"  # an unoptimised (sanitizer) build: no 64 boxes, no engine
+ENGINE = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"  # assimp-testmodels
+EXPLODE = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "demos", "make_exploded_engine.py")
 
 
 def run(*args):
@@ -220,10 +222,71 @@ class certified(schedule_case):
         self.assertEqual(s["not_freed"], [])
         self.assertGreater(s["together"]["contact_frames"], 0)
         self.assertGreater(min(box_gaps(f, 64) for f in frames), 0)
-        # 2.43 (asked: 2): the two that end it start at 1.43 and 1.37 windows
-        # (2.63 before a part with a lead-out could take another at the end).
-        self.assertLessEqual(s["shot_ratio"][0], 2.5)
+        # 1.91 (asked: 2); 2.43 while a travel bound within a chord was the
+        # whole chord's (a pair passing closer than that waited).
+        self.assertLessEqual(s["shot_ratio"][0], 2.0)
         self.assert_keys_exact(keys, frames)
+
+
+class exempt_depth(schedule_case):
+    """A pair touching in a key pose may keep touching while one of them is
+    still in that pose, but not get deeper: a unit box resting on a slab
+    that stays (the box's 8 vertices come after the slab's 8)."""
+
+    def test_box_pushed_into_the_slab_stays_and_is_named(self):
+        keys = self.scene(sc.sink, "in")
+        start = mf.read_obj(keys[0])[0]
+        report, frames, err = self.tween(keys, 21, "--schedule", "collision-free")
+        s = report["schedule"]
+        # Moving at once, the box sinks into the slab it touched: contact,
+        # between the frames and at them.
+        self.assertEqual(s["together"]["contact_pairs"], 1)
+        self.assertGreater(s["together"]["contact_frames"], 0)
+        self.assertEqual([sorted(e["parts"]) for e in s["exempt"]["start"]], [["box", "slab"]])
+        self.assertEqual(s["not_freed"], ["box"])
+        self.assertEqual({p["name"]: p["blockers"] for p in s["parts"]}["box"], ["slab"])
+        self.assertIn("part 'box' cannot move", err)
+        for frame in frames:
+            np.testing.assert_allclose(frame, start, rtol=0, atol=1e-6)
+        self.assertEqual(s["contacts"], [])
+
+    def test_box_slid_along_the_slab_or_lifted_off_it_moves_at_once(self):
+        for how in ("along", "up"):
+            keys = self.scene(sc.sink, how)
+            report, frames, _ = self.tween(keys, 21, "--schedule", "collision-free", out=how)
+            s = report["schedule"]
+            self.assertEqual(s["together"]["contact_pairs"], 0, how)
+            self.assertEqual((s["contacts"], s["not_freed"], s["shot_ratio"]), ([], [], [1.0]), how)
+            self.assertFalse(any(p["lead_out"] for p in s["parts"]), how)
+            if how == "along":  # on the slab all the way (its plain motion, no lift)
+                for frame in frames:
+                    self.assertAlmostEqual(frame[8:, 2].min(), 0.0, places=5)
+            self.assert_keys_exact(keys, frames)
+
+
+class engine(schedule_case):
+    @unittest.skipIf(QUICK or not os.path.exists(ENGINE), "a minute unoptimised; needs Debian's assimp-testmodels")
+    def test_exploded_engine_never_touches_and_keeps_its_keys(self):
+        end = os.path.join(self.dir, "exploded.glb")
+        subprocess.run([sys.executable, EXPLODE, ENGINE, end], check=True)
+        report, frames, _ = self.tween([ENGINE, end], 31, "--schedule", "collision-free")
+        s = report["schedule"]
+        self.assertEqual((s["contacts"], s["contact_frames"]), ([], 0))
+        self.assertGreater(s["together"]["contact_frames"], 20)
+        self.assertGreater(len(s["exempt"]["start"]), 100, "an assembly's parts touch")
+        self.assertLessEqual(s["shot_ratio"][0], 3.0)
+        self.assertTrue(any(p["lead_out"] for p in s["parts"]))
+        # Every part at its key pose in the first and the last frame, as the
+        # unscheduled motion has them (exact there); in the last, a part not
+        # freed is still at START (the frames are one mesh: by vertex).
+        _, together, _ = self.tween([ENGINE, end], 31, out="together")
+        diagonal = np.linalg.norm(together[0].max(0) - together[0].min(0))
+        np.testing.assert_allclose(frames[0], together[0], rtol=0, atol=1e-6 * diagonal)
+        to_end = np.linalg.norm(frames[-1] - together[-1], axis=1)
+        to_start = np.linalg.norm(frames[-1] - together[0], axis=1)
+        self.assertLess(np.minimum(to_end, to_start).max(), 1e-6 * diagonal)
+        self.assertGreater((to_end < 1e-6 * diagonal).mean(), 0.5)
+        self.assertEqual((to_end > 1e-6 * diagonal).any(), bool(s["not_freed"]))
 
 
 class stagger_and_errors(schedule_case):

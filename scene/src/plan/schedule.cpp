@@ -166,8 +166,9 @@ class free_planner {
   /// A certified check's question: a (variant va) against b (variant vb),
   /// over which interval (kind: both windows; a's window; a's window and
   /// one more), and when: b's start less a's where both move (the check
-  /// depends on that alone), else a's start (where b is at rest, its
-  /// window's ends still cut the halving).
+  /// depends on that alone), else 0: against a body at rest, a's motion
+  /// meets the same pose at every start (a start only moves where the
+  /// halving is cut, not what it certifies), so a start's scan asks once.
   struct question {
     std::size_t a, va, b, vb;
     int kind;
@@ -286,7 +287,7 @@ bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, st
   const bool moving = state_[b] == planned;
   const mover ma{&sp_.track_of(a), t};
   const mover& mb = movers_[b];
-  const question q{a, va, b, variant_[b], moving ? 0 : later ? 1 : 2, moving ? mb.t.start - t.start : t.start};
+  const question q{a, va, b, variant_[b], moving ? 0 : later ? 1 : 2, moving ? mb.t.start - t.start : 0};
   const auto it = verdicts_.find(q);
   if (it != verdicts_.end()) return it->second;
   const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
@@ -687,8 +688,9 @@ struct least_distance {
 };
 
 /// Frames of the segment (its last only for the last segment) at which a
-/// pair outside its exemptions is closer than the clearance; with `least`,
-/// the smallest distance of such pairs at those frames.
+/// pair outside its exemptions is closer than the clearance, or an exempt
+/// pair is deeper than in its key pose; with `least`, the smallest distance
+/// of the pairs outside their exemptions at those frames.
 std::size_t contact_frames(segment_planner& sp, const std::vector<mover>& m, double makespan,
                            const std::vector<std::pair<std::size_t, std::size_t>>& pairs, bool last,
                            least_distance* least) {
@@ -699,8 +701,16 @@ std::size_t contact_frames(segment_planner& sp, const std::vector<mover>& m, dou
     const double f = double(k) / any.df * makespan;
     bool contact = false;
     for (const auto& [a, b] : pairs) {
-      if (sp.skipped(a, m[a], b, m[b], f)) continue;
+      if (sp.resting(m[a], m[b], f)) continue;
       const rigidd xa = m[a].pose(f), xb = m[b].pose(f);
+      if (const int exempt = sp.exemptions(a, m[a], b, m[b], f)) {  // contact if deeper than in its key pose
+        if (!contact && !sp.apart(a, xa, b, xb, sp.clearance()) &&
+            sp.deeper(a, xa, b, xb, exempt, sp.clearance() / 2) != 0) {
+          contact = true;
+          if (!least) break;
+        }
+        continue;
+      }
       if (least && !sp.apart(a, xa, b, xb, least->d)) {
         const double d = sp.distance(a, xa, b, xb);
         if (d < least->d) *least = {d, f, a, b};

@@ -1,6 +1,7 @@
 #include "plan/schedule_check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -24,10 +25,21 @@ bool same_pose(const rigidd& a, const rigidd& b) {
 rigidd track::at(double u) const { return plan->pose(b, moves ? f0 + u * df : f0); }
 
 double track::arc(double u0, double u1) const {
+  u0 = std::max(0.0, u0), u1 = std::min(1.0, u1);
   if (!moves || u1 <= u0) return 0;
-  const auto lo = std::size_t(std::floor(std::max(0.0, u0) * double(chords)));
-  const auto hi = std::min(chords, std::size_t(std::ceil(std::min(1.0, u1) * double(chords))));
-  return (reach[hi] - reach[lo]) * spare;
+  const auto lo = std::size_t(std::floor(u0 * double(chords)));
+  const auto hi = std::max(lo + 1, std::min(chords, std::size_t(std::ceil(u1 * double(chords)))));
+  double whole = reach[hi] - reach[lo];
+  if (hi - lo <= 2) {
+    // Within a chord or two: its length at the pace of the fastest of
+    // those chords and their neighbours (the motion is smooth at this scale),
+    // else an interval much shorter than a chord would be bounded by the
+    // whole chord's travel.
+    double pace = 0;
+    for (std::size_t i = lo > 0 ? lo - 1 : 0; i <= std::min(hi, chords - 1); ++i) pace = std::max(pace, reach[i + 1] - reach[i]);
+    whole = std::min(whole, (u1 - u0) * double(chords) * pace);
+  }
+  return whole * spare;
 }
 
 track make_track(const motion_plan& plan, std::size_t b, std::size_t s, double radius) {
@@ -274,20 +286,99 @@ verdict segment_planner::certify(std::size_t a, const mover& ma, std::size_t b, 
   std::sort(cuts.begin(), cuts.end());
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double lo = cuts[i], hi = cuts[i + 1], mid = (lo + hi) / 2;
-    if (!(hi > lo)) continue;
-    if (skipped(a, ma, b, mb, mid)) continue;
-    const verdict v = halve(a, ma, b, mb, lo, hi);
+    if (!(hi > lo) || resting(ma, mb, mid)) continue;
+    const verdict v = halve(a, ma, b, mb, lo, hi, exemptions(a, ma, b, mb, mid));
     if (v.contact) return v;
   }
   return {};
+}
+
+namespace {
+
+/// The 26 directions to a cube's faces, edges and corners (unit).
+const std::array<vec3d, 26>& slide_directions() {
+  static const std::array<vec3d, 26> dirs = [] {
+    std::array<vec3d, 26> out;
+    std::size_t n = 0;
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        for (int z = -1; z <= 1; ++z)
+          if (x || y || z) out[n++] = glm::normalize(vec3d(x, y, z));
+    return out;
+  }();
+  return dirs;
+}
+
+}  // namespace
+
+segment_planner::escape& segment_planner::escape_of(std::size_t a, std::size_t b, bool next) {
+  escape& e = escapes_[next ? 1 : 0][key_of(a, b)];
+  if (e.slide >= 0) return e;
+  const std::size_t lo = std::min(a, b), hi = std::max(a, b);
+  const rigidd &xl = key_pose(lo, next), &xh = key_pose(hi, next);
+  const auto clears = [&](const vec3d& u, double s) {
+    rigidd x = xl;
+    x.translation += u * s;
+    return shapes_.apart(lo, x, hi, xh, clearance_);
+  };
+  // Past this, the bounding spheres are the clearance apart.
+  const vec3d pl = xl.apply(plan_.bodies()[lo].pivot), ph = xh.apply(plan_.bodies()[hi].pivot);
+  const double far = glm::length(pl - ph) + shapes_.radius(lo) + shapes_.radius(hi) + 2 * clearance_;
+  double best = far;
+  for (std::size_t k = 0; k < slide_directions().size(); ++k) {
+    const vec3d& u = slide_directions()[k];
+    double failed = 0, s = clearance_;
+    while (s < best && !clears(u, s)) failed = s, s *= 2;
+    if (s >= best) continue;  // not shorter than one found
+    while (s - failed > clearance_ / 2) {
+      const double m = (failed + s) / 2;
+      (clears(u, m) ? s : failed) = m;
+    }
+    best = s;
+    e.last = k;
+  }
+  e.slide = best + clearance_;
+  return e;
+}
+
+int segment_planner::deeper(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb, int exemptions,
+                            double loose) {
+  int out = 2;
+  for (const bool next : {false, true}) {
+    if (!(exemptions & (next ? 2 : 1))) continue;
+    escape& e = escape_of(a, b, next);
+    const auto& dirs = slide_directions();
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      const std::size_t k = (e.last + i) % dirs.size();  // the last that served, first
+      rigidd x = a < b ? xa : xb;
+      x.translation += dirs[k] * e.slide;
+      const int close = a < b ? shapes_.closeness(a, x, b, xb, loose, clearance_ / 2)
+                              : shapes_.closeness(b, x, a, xa, loose, clearance_ / 2);
+      if (close == 0) {
+        e.last = k;
+        return 0;
+      }
+      if (close == 1) {  // unclear: halve, with this direction first again
+        e.last = k;
+        out = 1;
+        break;
+      }
+    }
+    if (out == 1) break;
+  }
+  return out;
 }
 
 /// Halving: an interval is free where the bodies at its middle are farther
 /// apart than both bodies' travel from there plus half the clearance (so
 /// that they stay more than half the clearance apart all through it, and a
 /// grazing pair needs no endless halving); closer than the clearance at
-/// the middle is contact; otherwise its halves are checked.
-verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1) {
+/// the middle is contact; otherwise its halves are checked. A pair exempt
+/// over the interval (`exempt`, exemptions()) may be closer, but then it
+/// must be no deeper (deeper()) than in the key pose that exempts it, by the
+/// same bound: deeper at the middle is contact.
+verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1,
+                               int exempt) {
   std::vector<std::pair<double, double>> stack{{f0, f1}};
   while (!stack.empty()) {
     const auto [lo, hi] = stack.back();
@@ -296,7 +387,9 @@ verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, co
     const double reach =
         std::max(ma.travel(lo, mid), ma.travel(mid, hi)) + std::max(mb.travel(lo, mid), mb.travel(mid, hi));
     const rigidd xa = ma.pose(mid), xb = mb.pose(mid);
-    const int close = shapes_.closeness(a, xa, b, xb, reach + clearance_ / 2, clearance_);
+    const double loose = reach + clearance_ / 2;
+    int close = exempt ? deeper(a, xa, b, xb, exempt, loose) : shapes_.closeness(a, xa, b, xb, loose, clearance_);
+    if (close == 2 && exempt) close = shapes_.closeness(a, xa, b, xb, loose, clearance_) == 0 ? 0 : 2;
     if (close == 0) {
       intervals += record ? 1 : 0;
       continue;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -146,13 +147,25 @@ class segment_planner {
   }
   bool exempt_first(std::size_t a, std::size_t b) const { return first_.count(key_of(a, b)) > 0; }
   bool exempt_next(std::size_t a, std::size_t b) const { return next_.count(key_of(a, b)) > 0; }
-  /// Whether pair (a, b) needs no check at time f: exempt in the key pose
-  /// either is in, or both in the same key pose (where, not exempt, they
-  /// are apart). Constant between the movers' window boundaries.
-  bool skipped(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f) const {
-    const bool a0 = ma.at_first(f), b0 = mb.at_first(f), a1 = ma.at_next(f), b1 = mb.at_next(f);
-    return ((a0 || b0) && exempt_first(a, b)) || ((a1 || b1) && exempt_next(a, b)) || (a0 && b0) || (a1 && b1);
+  /// Whether both bodies are in the same key pose at time f (there they
+  /// are apart, or, exempt, exactly as deep as there: nothing to check).
+  bool resting(const mover& ma, const mover& mb, double f) const {
+    return (ma.at_first(f) && mb.at_first(f)) || (ma.at_next(f) && mb.at_next(f));
   }
+  /// The exemptions that hold for pair (a, b) at time f: bit 0, the first
+  /// key pose's (the pair is within the clearance there and a or b is still
+  /// in it), bit 1, the next key pose's. Constant between the movers'
+  /// window boundaries.
+  int exemptions(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f) const {
+    return ((ma.at_first(f) || mb.at_first(f)) && exempt_first(a, b) ? 1 : 0) |
+           ((ma.at_next(f) || mb.at_next(f)) && exempt_next(a, b) ? 2 : 0);
+  }
+  /// Of an exempt pair in the poses xa and xb: 0 if it is no deeper than in
+  /// a key pose of `exemptions` by `loose` (some slide of the least length
+  /// that separated the pair there, along one of 26 directions, still
+  /// separates it by `loose`), 2 if it is deeper (every such slide leaves it
+  /// closer than half the clearance), else 1.
+  int deeper(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb, int exemptions, double loose);
   const std::vector<std::pair<std::size_t, std::size_t>>& contacts(bool next) const {
     return next ? next_list_ : first_list_;
   }
@@ -174,7 +187,16 @@ class segment_planner {
     return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
   }
   void find_key_contacts(bool next);
-  verdict halve(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1);
+  /// An exempt pair's escape in a key pose: the least slide of the
+  /// lower-numbered body, along any of the 26 directions, that takes it
+  /// the clearance away from the other (to half the clearance); found on
+  /// first need. `last`: the direction that last showed the pair no deeper.
+  struct escape {
+    double slide = -1;
+    std::size_t last = 0;
+  };
+  escape& escape_of(std::size_t a, std::size_t b, bool next);
+  verdict halve(std::size_t a, const mover& ma, std::size_t b, const mover& mb, double f0, double f1, int exempt);
 
   const motion_plan& plan_;
   const body_shapes& shapes_;
@@ -183,6 +205,7 @@ class segment_planner {
   std::vector<track> tracks_;
   std::vector<rigidd> first_poses_, next_poses_;  // each body's, at fractions 0 and 1
   std::unordered_set<std::uint64_t> first_, next_;
+  std::unordered_map<std::uint64_t, escape> escapes_[2];
   std::vector<std::pair<std::size_t, std::size_t>> first_list_, next_list_;
 };
 
