@@ -36,7 +36,8 @@ double track::arc(double u0, double u1) const {
     // else an interval much shorter than a chord would be bounded by the
     // whole chord's travel.
     double pace = 0;
-    for (std::size_t i = lo > 0 ? lo - 1 : 0; i <= std::min(hi, chords - 1); ++i) pace = std::max(pace, reach[i + 1] - reach[i]);
+    for (std::size_t i = lo > 0 ? lo - 1 : 0; i <= std::min(hi, chords - 1); ++i)
+      pace = std::max(pace, reach[i + 1] - reach[i]);
     whole = std::min(whole, (u1 - u0) * double(chords) * pace);
   }
   return whole * spare;
@@ -180,6 +181,33 @@ bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap) {
       const double reach = a.radius[i] + b.radius[j] + gap;
       const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(s) + reach);
       if (segment_distance(p, q, r, s) < reach + margin) return true;
+    }
+  }
+  return false;
+}
+
+bool chains_meet_in_time(const sweep_chain& a, double sa, double la, const sweep_chain& b, double sb, double lb,
+                         double gap) {
+  if (!boxes_meet(a.lo, a.hi, b.lo, b.hi, gap)) return false;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const auto when = [&](const sweep_chain& c, double s, double l, std::size_t k) {
+    const std::size_t n = c.radius.size();
+    return std::pair<double, double>{k == 0 ? -inf : s + l * double(k) / double(n),
+                                     k + 1 == n ? inf : s + l * double(k + 1) / double(n)};
+  };
+  vec3d p, q, lo, hi, r, t, lo2, hi2;
+  for (std::size_t i = 0; i < a.radius.size(); ++i) {
+    capsule(a, i, p, q, lo, hi);
+    if (!boxes_meet(lo, hi, b.lo, b.hi, gap)) continue;
+    const auto [a0, a1] = when(a, sa, la, i);
+    for (std::size_t j = 0; j < b.radius.size(); ++j) {
+      const auto [b0, b1] = when(b, sb, lb, j);
+      if (b1 < a0 || a1 < b0) continue;  // not at the same time
+      capsule(b, j, r, t, lo2, hi2);
+      if (!boxes_meet(lo, hi, lo2, hi2, gap)) continue;
+      const double reach = a.radius[i] + b.radius[j] + gap;
+      const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(t) + reach);
+      if (segment_distance(p, q, r, t) < reach + margin) return true;
     }
   }
   return false;

@@ -85,6 +85,14 @@ struct sweep_chain {
 sweep_chain point_chain(const vec3d& centre, double radius);
 /// Whether some point of the two chains' capsules comes within `gap`.
 bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap);
+/// Whether the chains meet within `gap` at the same time, for bodies whose
+/// windows start at sa and sb (units of the segment's timeline) and last la
+/// and lb: capsule k of a chain of n holds its body from start + k l / n to
+/// start + (k + 1) l / n, the first also before and the last also after (in
+/// its key poses; a chain of one sphere always). False: the bodies stay
+/// more than `gap` apart at every time.
+bool chains_meet_in_time(const sweep_chain& a, double sa, double la, const sweep_chain& b, double sb, double lb,
+                         double gap);
 
 /// Chains filed by the cells of a uniform grid that their capsules' boxes
 /// cover (cells outside the grid's box are its border cells), to find the
@@ -161,10 +169,10 @@ class segment_planner {
            ((ma.at_next(f) || mb.at_next(f)) && exempt_next(a, b) ? 2 : 0);
   }
   /// Of an exempt pair in the poses xa and xb: 0 if it is no deeper than in
-  /// a key pose of `exemptions` by `loose` (some slide of the least length
-  /// that separated the pair there, along one of 26 directions, still
-  /// separates it by `loose`), 2 if it is deeper (every such slide leaves it
-  /// closer than half the clearance), else 1.
+  /// a key pose of `exemptions` (that pose's escape slide, along one of the
+  /// 26 directions, separates it by `loose`), 2 if it is deeper (every such
+  /// slide leaves it closer than half the clearance), else 1 (unclear along
+  /// the direction tried first: for the halves to decide).
   int deeper(std::size_t a, const rigidd& xa, std::size_t b, const rigidd& xb, int exemptions, double loose);
   const std::vector<std::pair<std::size_t, std::size_t>>& contacts(bool next) const {
     return next ? next_list_ : first_list_;
@@ -187,10 +195,11 @@ class segment_planner {
     return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
   }
   void find_key_contacts(bool next);
-  /// An exempt pair's escape in a key pose: the least slide of the
-  /// lower-numbered body, along any of the 26 directions, that takes it
-  /// the clearance away from the other (to half the clearance); found on
-  /// first need. `last`: the direction that last showed the pair no deeper.
+  /// An exempt pair's escape in a key pose: `slide`, the least slide of the
+  /// lower-numbered body along any of the 26 directions that takes it the
+  /// clearance away from the other (to half the clearance), plus the
+  /// clearance (how much deeper the pair may get); found on first need.
+  /// `last`: the direction that last showed the pair no deeper.
   struct escape {
     double slide = -1;
     std::size_t last = 0;
