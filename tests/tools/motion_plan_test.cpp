@@ -392,6 +392,38 @@ TEST_CASE("schedule: capsules meet exactly when their segments come within the r
   CHECK(far > 300);
 }
 
+TEST_CASE("schedule: two sweeps meet in time only where their capsules meet while both hold their bodies",
+          "[stages][plan]") {
+  // Along x from -8 to 8 over its window (16 capsules of 1 unit, each held
+  // for a sixteenth of it), and one along y crossing it at the origin.
+  const auto line = [](const vec3d& from, const vec3d& to) {
+    sweep_chain c;
+    for (int k = 0; k <= 16; ++k) c.at.push_back(from + (to - from) * (k / 16.0));
+    c.radius.assign(16, 0.25);
+    c.lo = glm::min(from, to) - vec3d(0.25);
+    c.hi = glm::max(from, to) + vec3d(0.25);
+    return c;
+  };
+  const sweep_chain east = line(vec3d(-8, 0, 0), vec3d(8, 0, 0)), north = line(vec3d(0, -8, 0), vec3d(0, 8, 0));
+  const double gap = 0.01;
+  REQUIRE(chains_meet(east, north, gap));
+  // Both at the crossing halfway through their windows: they meet.
+  CHECK(chains_meet_in_time(east, 0, 1, north, 0, 1, gap));
+  CHECK(chains_meet_in_time(east, 0, 1, north, 0.1, 1, gap));  // capsules 7-8 of each still overlap in time
+  // North a whole window later (east is at its end, 8 units off, then):
+  // never at once. A quarter window later, still not (east is 4 past).
+  CHECK_FALSE(chains_meet_in_time(east, 0, 1, north, 1, 1, gap));
+  CHECK_FALSE(chains_meet_in_time(east, 0, 1, north, 0.25, 1, gap));
+  CHECK_FALSE(chains_meet_in_time(north, 0.25, 1, east, 0, 1, gap));  // symmetric
+  // A body at rest on east's path (a sphere: held at all times) meets it
+  // whenever; one that ends its window there (its last capsule is held
+  // after it too) meets east however late east passes.
+  CHECK(chains_meet_in_time(east, 5, 1, point_chain(vec3d(3, 0, 0), 0.3), 0, 1, gap));
+  const sweep_chain arrive = line(vec3d(3, -8, 0), vec3d(3, 0, 0));
+  CHECK(chains_meet_in_time(east, 5, 1, arrive, 0, 1, gap));
+  CHECK_FALSE(chains_meet_in_time(east, -5, 1, arrive, 0, 1, gap));  // east passed before it set off
+}
+
 TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside its box and out", "[stages][plan]") {
   std::mt19937_64 g(32);
   std::uniform_real_distribution<double> u(-1, 1);
