@@ -290,13 +290,12 @@ bool free_planner::meets(std::size_t a, std::size_t va, const body_timing& t, st
   const question q{a, va, b, variant_[b], moving ? 0 : later ? 1 : 2, moving ? mb.t.start - t.start : 0};
   const auto it = verdicts_.find(q);
   if (it != verdicts_.end()) return it->second;
-  // Both moving: their chains meet, but maybe never at the same time.
-  if (moving && !chains_meet_in_time(variants_[a][va].chain, t.start, t.length, chain(b), mb.t.start, mb.t.length,
-                                     sp_.clearance()))
-    return false;
   const double f0 = moving ? std::min(t.start, mb.t.start) : t.start;
   const double f1 = moving ? std::max(ma.end(), mb.end()) : later ? ma.end() : ma.end() + 1;
-  const bool contact = sp_.certify(a, ma, b, mb, f0, f1).contact;
+  // Both moving, their chains meet, but maybe never at the same time.
+  const bool contact = (!moving || chains_meet_in_time(variants_[a][va].chain, t.start, t.length, chain(b),
+                                                       mb.t.start, mb.t.length, sp_.clearance())) &&
+                       sp_.certify(a, ma, b, mb, f0, f1).contact;
   // At most about 200 MB of answers (1,000 boxes keep 1.2 million): past
   // that the answers start again (only speed is lost).
   if (verdicts_.size() >= (std::size_t(1) << 21)) verdicts_.clear();

@@ -156,6 +156,15 @@ void capsule(const sweep_chain& c, std::size_t k, vec3d& p, vec3d& q, vec3d& lo,
   hi = glm::max(p, q) + vec3d(c.radius[k]);
 }
 
+/// Whether the capsules around [p, q] (radius rp) and [r, s] (radius rr)
+/// come within `gap`, less a margin far above the distance's rounding (a
+/// pair left out here is never checked).
+bool capsules_meet(const vec3d& p, const vec3d& q, double rp, const vec3d& r, const vec3d& s, double rr, double gap) {
+  const double reach = rp + rr + gap;
+  const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(s) + reach);
+  return segment_distance(p, q, r, s) < reach + margin;
+}
+
 }  // namespace
 
 sweep_chain point_chain(const vec3d& centre, double radius) {
@@ -176,11 +185,7 @@ bool chains_meet(const sweep_chain& a, const sweep_chain& b, double gap) {
     for (std::size_t j = 0; j < b.radius.size(); ++j) {
       capsule(b, j, r, s, lo2, hi2);
       if (!boxes_meet(lo, hi, lo2, hi2, gap)) continue;
-      // Less a margin far above the distance's rounding: a pair left out
-      // here is never checked.
-      const double reach = a.radius[i] + b.radius[j] + gap;
-      const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(s) + reach);
-      if (segment_distance(p, q, r, s) < reach + margin) return true;
+      if (capsules_meet(p, q, a.radius[i], r, s, b.radius[j], gap)) return true;
     }
   }
   return false;
@@ -205,9 +210,7 @@ bool chains_meet_in_time(const sweep_chain& a, double sa, double la, const sweep
       if (b1 < a0 || a1 < b0) continue;  // not at the same time
       capsule(b, j, r, t, lo2, hi2);
       if (!boxes_meet(lo, hi, lo2, hi2, gap)) continue;
-      const double reach = a.radius[i] + b.radius[j] + gap;
-      const double margin = 1e-12 * (glm::length(p) + glm::length(q) + glm::length(r) + glm::length(t) + reach);
-      if (segment_distance(p, q, r, t) < reach + margin) return true;
+      if (capsules_meet(p, q, a.radius[i], r, t, b.radius[j], gap)) return true;
     }
   }
   return false;
