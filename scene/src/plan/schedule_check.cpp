@@ -420,7 +420,9 @@ verdict segment_planner::halve(std::size_t a, const mover& ma, std::size_t b, co
     const rigidd xa = ma.pose(mid), xb = mb.pose(mid);
     const double loose = reach + clearance_ / 2;
     int close = exempt ? deeper(a, xa, b, xb, exempt, loose) : shapes_.closeness(a, xa, b, xb, loose, clearance_);
-    if (close == 2 && exempt) close = shapes_.closeness(a, xa, b, xb, loose, clearance_) == 0 ? 0 : 2;
+    // Deeper, but contact only where it also touches (else clear, or for the
+    // halves to decide).
+    if (close == 2 && exempt) close = shapes_.closeness(a, xa, b, xb, loose, clearance_);
     if (close == 0) {
       intervals += record ? 1 : 0;
       continue;
