@@ -269,17 +269,26 @@ class engine(schedule_case):
     def test_exploded_engine_never_touches_and_keeps_its_keys(self):
         end = os.path.join(self.dir, "exploded.glb")
         subprocess.run([sys.executable, EXPLODE, ENGINE, end], check=True)
-        report, frames, _ = self.tween([ENGINE, end], 31, "--schedule", "collision-free")
+        # 11 frames, only the first and the last read (a quarter of a million
+        # vertices each).
+        folder = os.path.join(self.dir, "frames")
+        rc, stdout, err = run(ENGINE, end, "-n", 11, "-o", os.path.join(folder, "f%03d.obj"), "--json",
+                              "--schedule", "collision-free")
+        self.assertEqual(rc, 0, err)
+        report, frames = json.loads(stdout), [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in (0, 10)]
         s = report["schedule"]
         self.assertEqual((s["contacts"], s["contact_frames"]), ([], 0))
-        self.assertGreater(s["together"]["contact_frames"], 20)
+        self.assertGreater(s["together"]["contact_frames"], 7)
         self.assertGreater(len(s["exempt"]["start"]), 100, "an assembly's parts touch")
         self.assertLessEqual(s["shot_ratio"][0], 3.0)
         self.assertTrue(any(p["lead_out"] for p in s["parts"]))
         # Every part at its key pose in the first and the last frame, as the
         # unscheduled motion has them (exact there); in the last, a part not
         # freed is still at START (the frames are one mesh: by vertex).
-        _, together, _ = self.tween([ENGINE, end], 31, out="together")
+        folder = os.path.join(self.dir, "together")
+        rc, _, err = run(ENGINE, end, "-n", 11, "-o", os.path.join(folder, "f%03d.obj"))
+        self.assertEqual(rc, 0, err)
+        together = [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in (0, 10)]
         diagonal = np.linalg.norm(together[0].max(0) - together[0].min(0))
         np.testing.assert_allclose(frames[0], together[0], rtol=0, atol=1e-6 * diagonal)
         to_end = np.linalg.norm(frames[-1] - together[-1], axis=1)
