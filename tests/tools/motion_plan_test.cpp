@@ -490,41 +490,76 @@ TEST_CASE("schedule: the chain grid lists every chain that may meet one, inside 
   CHECK(listed * 10 < chains.size() * chains.size());  // a grid, not a list of everything (6,549 of 90,000)
 }
 
+namespace {
+
+/// Bodies of one part each, about one pivot, for body_shapes.
+struct body_scene {
+  mesh start;
+  std::vector<part> parts;
+  std::vector<body> bodies;
+  vec3d base;
+  void add(const std::vector<vec3d>& points, const std::vector<std::vector<std::uint32_t>>& faces) {
+    const std::uint32_t first = std::uint32_t(start.positions.size());
+    part p;
+    body b;
+    for (const vec3d& q : points) {
+      p.vertices.push_back(std::uint32_t(start.positions.size()));
+      b.vertices.push_back(p.vertices.back());
+      start.positions.push_back(base + q);
+    }
+    for (const auto& f : faces) {
+      p.faces.push_back(std::uint32_t(start.face_sizes.size()));
+      start.face_sizes.push_back(std::uint32_t(f.size()));
+      for (const std::uint32_t k : f) start.face_indices.push_back(first + k);
+    }
+    b.parts = {parts.size()};
+    b.pivot = base;
+    parts.push_back(p);
+    bodies.push_back(b);
+  }
+  /// The shapes into `out`; false in a build without FCL.
+  bool shapes(std::optional<body_shapes>& out) const {
+    try {
+      out.emplace(start, parts, bodies, 1e-9);
+    } catch (const usage_error&) {
+      WARN("this build has no FCL");
+      return false;
+    }
+    return true;
+  }
+};
+
+const std::vector<std::vector<std::uint32_t>> cube_faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+
+std::vector<vec3d> box_points(const vec3d& size) {
+  std::vector<vec3d> out;
+  for (int c = 0; c < 8; ++c) out.push_back(vec3d(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5) * size);
+  return out;
+}
+
+/// A turn about `pivot` by up to 3 rad about a random axis, then a shift of up to `shift` along each axis.
+rigidd random_pose(std::mt19937_64& g, const vec3d& pivot, double shift) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  rigidd x = rigidd::about(quatd::from_axis_angle({u(g), u(g), u(g)}, 3 * u(g)), pivot);
+  x.translation += vec3d(u(g), u(g), u(g)) * shift;
+  return x;
+}
+
+}  // namespace
+
 TEST_CASE("schedule: closeness answers what apart does at both gaps, in one query", "[stages][plan]") {
   // A unit box and a thin plate (a box 0.02 thick), far from the origin.
-  mesh start;
-  const vec3d base(3e4, -1e4, 2e4);
-  std::vector<part> parts(2);
-  std::vector<body> bodies(2);
-  const vec3d size[2] = {vec3d(1, 1, 1), vec3d(2, 2, 0.02)};
-  for (std::uint32_t b = 0; b < 2; ++b) {
-    const std::uint32_t first = std::uint32_t(start.positions.size());
-    for (int c = 0; c < 8; ++c)
-      start.positions.push_back(base + vec3d(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5) * size[b]);
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-      parts[b].faces.push_back(std::uint32_t(start.face_sizes.size()));
-      start.face_sizes.push_back(4);
-      for (const int k : q) start.face_indices.push_back(first + std::uint32_t(k));
-    }
-    for (std::uint32_t v = first; v < first + 8; ++v) parts[b].vertices.push_back(v), bodies[b].vertices.push_back(v);
-    bodies[b].parts = {b};
-    bodies[b].pivot = base;
-  }
+  body_scene scene{{}, {}, {}, vec3d(3e4, -1e4, 2e4)};
+  scene.add(box_points({1, 1, 1}), cube_faces);
+  scene.add(box_points({2, 2, 0.02}), cube_faces);
   std::optional<body_shapes> shapes;
-  try {
-    shapes.emplace(start, parts, bodies, 1e-9);
-  } catch (const usage_error&) {
-    WARN("this build has no FCL");
-    return;
-  }
+  if (!scene.shapes(shapes)) return;
   std::mt19937_64 g(33);
   std::uniform_real_distribution<double> u(-1, 1);
   int seen[3] = {0, 0, 0};
   for (int trial = 0; trial < 4000; ++trial) {
-    const rigidd ya = rigidd::about(quatd::from_axis_angle({u(g), u(g), u(g)}, 3 * u(g)), base);
-    rigidd yb = rigidd::about(quatd::from_axis_angle({u(g), u(g), u(g)}, 3 * u(g)), base);
-    yb.translation += vec3d(u(g), u(g), u(g)) * 1.6;
+    const rigidd ya = random_pose(g, scene.base, 0), yb = random_pose(g, scene.base, 1.6);
     const double loose = 0.4 * (u(g) + 1), tight = trial % 5 == 0 ? loose * 1.5 : loose * (u(g) + 1) / 4;
     const int want = shapes->apart(0, ya, 1, yb, loose) ? 0 : shapes->apart(0, ya, 1, yb, tight) ? 1 : 2;
     const int got = shapes->closeness(0, ya, 1, yb, loose, tight);
@@ -535,4 +570,52 @@ TEST_CASE("schedule: closeness answers what apart does at both gaps, in one quer
   CHECK(seen[0] > 200);
   CHECK(seen[1] > 200);
   CHECK(seen[2] > 200);
+}
+
+TEST_CASE("schedule: the hulls answer what the bounding volumes' walk answers", "[stages][plan]") {
+  // Bodies of few vertices, far from the origin: closed convex ones (a
+  // box, a thin plate, a tetrahedron, a triangle seen from both sides, a
+  // large box that the others fit inside), and others whose hull is more
+  // than their triangles (an L-shaped prism, a box without its lid, one
+  // triangle).
+  body_scene scene{{}, {}, {}, vec3d(3e4, -1e4, 2e4)};
+  scene.add(box_points({1, 1, 1}), cube_faces);
+  scene.add(box_points({2, 2, 0.02}), cube_faces);
+  scene.add({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+  scene.add({{0, 0, 0}, {1.5, 0, 0}, {0, 1.5, 0.3}}, {{0, 1, 2}, {0, 2, 1}});
+  scene.add(box_points({3, 3, 3}), cube_faces);
+  // An L in x and y, 0.5 deep in z: its hull fills the corner.
+  const std::vector<vec3d> l2d = {{0, 0, 0}, {1, 0, 0}, {1, 0.3, 0}, {0.3, 0.3, 0}, {0.3, 1, 0}, {0, 1, 0}};
+  std::vector<vec3d> l3d;
+  for (const double z : {0.0, 0.5})
+    for (const vec3d& q : l2d) l3d.push_back(q + vec3d(0, 0, z));
+  std::vector<std::vector<std::uint32_t>> l_faces = {{0, 5, 4, 3, 2, 1}, {6, 7, 8, 9, 10, 11}};
+  for (std::uint32_t i = 0; i < 6; ++i) l_faces.push_back({i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6});
+  scene.add(l3d, l_faces);
+  scene.add(box_points({1, 1, 1}), {cube_faces.begin(), cube_faces.end() - 1});
+  scene.add({{0, 0, 0}, {1.5, 0, 0}, {0, 1.5, 0.3}}, {{0, 1, 2}});
+  std::optional<body_shapes> shapes;
+  if (!scene.shapes(shapes)) return;
+  std::mt19937_64 g(34);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int seen[3] = {0, 0, 0};
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t n = scene.bodies.size(), a = std::size_t(trial) % n, b = std::size_t(trial / 7) % n;
+    const rigidd ya = random_pose(g, scene.base, 0), yb = random_pose(g, scene.base, trial % 3 == 0 ? 0.5 : 2.0);
+    const double loose = 0.4 * (u(g) + 1), tight = trial % 5 == 0 ? loose : loose * (u(g) + 1) / 4;
+    shapes->use_hulls(false);
+    const int want = shapes->closeness(a, ya, b, yb, loose, tight);
+    const bool apart = shapes->apart(a, ya, b, yb, tight);
+    shapes->use_hulls(true);
+    INFO("trial " << trial << ": bodies " << a << " and " << b << ", loose " << loose << ", tight " << tight);
+    CHECK(shapes->closeness(a, ya, b, yb, loose, tight) == want);
+    CHECK(shapes->apart(a, ya, b, yb, tight) == apart);
+    ++seen[want];
+  }
+  INFO(shapes->hull_answers() << " answered by the hulls");
+  CHECK(seen[0] > 1000);
+  CHECK(seen[1] > 1000);
+  CHECK(seen[2] > 1000);
+  CHECK(shapes->hull_answers() > 10000);
+
 }

@@ -43,6 +43,13 @@ class body_shapes {
   /// else 1: the answers of apart(loose) and apart(tight) in one query.
   int closeness(std::size_t a, const posetween::rigidd& xa, std::size_t b, const posetween::rigidd& xb, double loose,
                 double tight) const;
+  /// Whether apart() and closeness() may answer from the bodies' convex
+  /// hulls where those decide (bodies of up to 64 vertices; on by
+  /// default): the same answers, faster (tests compare them with the
+  /// bounding volumes' walk alone).
+  void use_hulls(bool on);
+  /// How many of the queries the hulls answered.
+  std::size_t hull_answers() const;
   /// The number of mesh queries made so far.
   std::size_t queries() const { return queries_; }
 
