@@ -599,7 +599,12 @@ TEST_CASE("schedule: the hulls answer what the bounding volumes' walk answers", 
   std::mt19937_64 g(34);
   std::uniform_real_distribution<double> u(-1, 1);
   int seen[3] = {0, 0, 0};
-  for (int trial = 0; trial < 20000; ++trial) {
+#ifdef __SANITIZE_ADDRESS__
+  const int trials = 2000;  // FCL's walk unoptimised under the sanitizers: 30x slower
+#else
+  const int trials = 20000;
+#endif
+  for (int trial = 0; trial < trials; ++trial) {
     const std::size_t n = scene.bodies.size(), a = std::size_t(trial) % n, b = std::size_t(trial / 7) % n;
     const rigidd ya = random_pose(g, scene.base, 0), yb = random_pose(g, scene.base, trial % 3 == 0 ? 0.5 : 2.0);
     const double loose = 0.4 * (u(g) + 1), tight = trial % 5 == 0 ? loose : loose * (u(g) + 1) / 4;
@@ -613,9 +618,9 @@ TEST_CASE("schedule: the hulls answer what the bounding volumes' walk answers", 
     ++seen[want];
   }
   INFO(shapes->hull_answers() << " answered by the hulls");
-  CHECK(seen[0] > 1000);
-  CHECK(seen[1] > 1000);
-  CHECK(seen[2] > 1000);
-  CHECK(shapes->hull_answers() > 10000);
+  CHECK(seen[0] > trials / 20);
+  CHECK(seen[1] > trials / 20);
+  CHECK(seen[2] > trials / 20);
+  CHECK(shapes->hull_answers() > std::size_t(trials) / 2);  // of 2 * trials queries (16,246 of 40,000)
 
 }
