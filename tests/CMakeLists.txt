@@ -58,12 +58,15 @@ target_compile_options(strict_warnings PRIVATE -Wshadow -Wconversion -Wsign-conv
 add_test(NAME headers.strict_warnings COMMAND strict_warnings)
 set_tests_properties(headers.strict_warnings PROPERTIES LABELS unit)
 
-# A consumer of the installed package (find_package) and one of the source
-# tree (add_subdirectory), each configured, built and run.
+# A consumer of the installed package (find_package: this build, installed
+# into a prefix) and one of the source tree (add_subdirectory: posetween
+# built afresh as a subproject, without this build's flags), each
+# configured, built and run.
 foreach(mode find_package add_subdirectory)
   add_test(NAME consumer.${mode}
            COMMAND ${CMAKE_COMMAND}
              -DPOSETWEEN_SOURCE=${PROJECT_SOURCE_DIR}
+             -DPOSETWEEN_BUILD=${PROJECT_BINARY_DIR}
              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
              -DMODE=${mode}
              -DGENERATOR=${CMAKE_GENERATOR}

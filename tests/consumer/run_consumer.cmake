@@ -1,5 +1,6 @@
 # Configures, builds and runs the consumer project against posetween.
-# -DPOSETWEEN_SOURCE=... -DWORK=... -DMODE=find_package|add_subdirectory
+# -DPOSETWEEN_SOURCE=... -DPOSETWEEN_BUILD=... (find_package: the build to install)
+# -DWORK=... -DMODE=find_package|add_subdirectory
 cmake_minimum_required(VERSION 3.14)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -17,11 +18,9 @@ endfunction()
 
 get_filename_component(here "${CMAKE_CURRENT_LIST_FILE}" DIRECTORY)
 if(MODE STREQUAL "find_package")
-  run(${CMAKE_COMMAND} ${gen} -S "${POSETWEEN_SOURCE}" -B "${WORK}/posetween-build"
-      -DPOSETWEEN_BUILD_TESTS=OFF -DPOSETWEEN_BUILD_TOOLS=OFF -DPOSETWEEN_BUILD_EXAMPLES=OFF
-      -DCMAKE_INSTALL_PREFIX=${WORK}/prefix)
-  run(${CMAKE_COMMAND} --build "${WORK}/posetween-build")
-  run(${CMAKE_COMMAND} --install "${WORK}/posetween-build")
+  # The build under test installed, as a packager installs it (the
+  # add_subdirectory consumer builds posetween afresh).
+  run(${CMAKE_COMMAND} --install "${POSETWEEN_BUILD}" --prefix "${WORK}/prefix")
   run(${CMAKE_COMMAND} ${gen} -S "${here}" -B "${WORK}/consumer-build"
       -DCMAKE_PREFIX_PATH=${WORK}/prefix -DPOSETWEEN_C_TEST=${POSETWEEN_SOURCE}/bindings/c/test_c.c)
 else()
