@@ -222,7 +222,7 @@ def schedule_properties():
              ("COLLISION_FREE", "Collision-free", "timed, and led out where needed, so that no two parts touch")]
     return {"schedule": EnumProperty(name="Schedule", items=items, default="TOGETHER"),
             "stagger": FloatProperty(name="Stagger", default=5.0, min=0.0, description="frames between parts' starts"),
-            "clearance": FloatProperty(name="Clearance", default=1e-3, min=0.0, precision=5,
+            "clearance": FloatProperty(name="Clearance", default=1e-3, min=1e-6, precision=5,
                                        description="closer than this (of the bounding-box diagonal) is contact")}
 
 

@@ -356,6 +356,7 @@ class stagger_and_errors(schedule_case):
         self.fails(2, keys, "--schedule", "stagger:-1", says=["--schedule"])
         self.fails(2, keys, "--schedule", "stagger:30", says=["raise -n or lower the delay"])
         self.fails(2, keys, "--schedule", "collision-free", "--clearance", "-1", says=["--clearance"])
+        self.fails(2, keys, "--schedule", "collision-free", "--clearance", "0", says=["--clearance must be", "> 0"])
         missing = os.path.join(self.dir, "no_such_order.txt")
         self.fails(1, keys, "--schedule", "stagger:1", "--order", missing, says=[missing])
         partial = os.path.join(self.dir, "partial.txt")
