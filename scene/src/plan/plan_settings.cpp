@@ -62,7 +62,7 @@ plan_settings plan_settings_of(const motion_settings& m, std::size_t keys) {
   if (m.pivot && !(std::isfinite(m.pivot->x) && std::isfinite(m.pivot->y) && std::isfinite(m.pivot->z)))
     throw usage_error("--pivot: the point must be finite");
   // Touching surfaces are 0 apart, as are surfaces through each other: a
-  // clearance of 0 could tell no contact from none.
+  // clearance of 0 could not tell contact from none.
   if (!(m.schedule.clearance > 0) || !std::isfinite(m.schedule.clearance))
     throw usage_error("--clearance must be a finite number > 0 (closer than it, relative to the start's diagonal, "
                       "is contact; touching surfaces are 0 apart, as are surfaces through each other)");
