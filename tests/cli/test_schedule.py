@@ -30,8 +30,9 @@ def run(*args):
     return p.returncode, p.stdout, p.stderr
 
 
-def frames_of(folder, n):
-    return [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in range(n)]
+def frames_of(folder, n, read=None):
+    """The frames written to folder (of n), or only those numbered in `read`."""
+    return [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in (range(n) if read is None else read)]
 
 
 def box_gaps(frame, count, per=8):
@@ -56,11 +57,11 @@ class schedule_case(unittest.TestCase):
         os.makedirs(folder, exist_ok=True)
         return make(folder, *args)
 
-    def tween(self, keys, n, *options, out="frames"):
+    def tween(self, keys, n, *options, out="frames", read=None):
         folder = os.path.join(self.dir, out)
         rc, stdout, err = run(*keys, "-n", n, "-o", os.path.join(folder, "f%03d.obj"), "--json", *options)
         self.assertEqual(rc, 0, err)
-        return json.loads(stdout), frames_of(folder, n), err
+        return json.loads(stdout), frames_of(folder, n, read), err
 
     def assert_keys_exact(self, keys, frames):
         first = mf.read_obj(keys[0])[0]
@@ -271,11 +272,7 @@ class engine(schedule_case):
         subprocess.run([sys.executable, EXPLODE, ENGINE, end], check=True)
         # 11 frames, only the first and the last read (a quarter of a million
         # vertices each).
-        folder = os.path.join(self.dir, "frames")
-        rc, stdout, err = run(ENGINE, end, "-n", 11, "-o", os.path.join(folder, "f%03d.obj"), "--json",
-                              "--schedule", "collision-free")
-        self.assertEqual(rc, 0, err)
-        report, frames = json.loads(stdout), [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in (0, 10)]
+        report, frames, _ = self.tween([ENGINE, end], 11, "--schedule", "collision-free", read=(0, 10))
         s = report["schedule"]
         self.assertEqual((s["contacts"], s["contact_frames"]), ([], 0))
         self.assertGreater(s["together"]["contact_frames"], 7)
@@ -285,10 +282,7 @@ class engine(schedule_case):
         # Every part at its key pose in the first and the last frame, as the
         # unscheduled motion has them (exact there); in the last, a part not
         # freed is still at START (the frames are one mesh: by vertex).
-        folder = os.path.join(self.dir, "together")
-        rc, _, err = run(ENGINE, end, "-n", 11, "-o", os.path.join(folder, "f%03d.obj"))
-        self.assertEqual(rc, 0, err)
-        together = [mf.read_obj(os.path.join(folder, "f%03d.obj" % k))[0] for k in (0, 10)]
+        _, together, _ = self.tween([ENGINE, end], 11, out="together", read=(0, 10))
         diagonal = np.linalg.norm(together[0].max(0) - together[0].min(0))
         np.testing.assert_allclose(frames[0], together[0], rtol=0, atol=1e-6 * diagonal)
         to_end = np.linalg.norm(frames[-1] - together[-1], axis=1)
